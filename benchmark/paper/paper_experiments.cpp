@@ -22,7 +22,7 @@
 // those of the start mesh, as in a single k-pass run). Quality is
 // SMI::quality_statistics(); shape changes are SMI::shape_change() against the
 // start mesh. All randomness comes from SMI::Portable_random with fixed seeds.
-#include "render_png.h"
+#include "render_png.h" // apps/common/render_png.h, shared with meshimprove
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>

@@ -1,9 +1,9 @@
-// Figures of the paper experiments without any dependency beyond zlib: an RGB
+// Figures of the paper experiments and of meshimprove without any dependency beyond zlib: an RGB
 // image, a minimal PNG writer, a 5x7 bitmap font, a bar chart, and a software
 // rasterizer (orthographic view, flat shading with one light, z-buffer, optional
 // edges) for meshes coloured per face.
-#ifndef SMI_BENCHMARK_PAPER_RENDER_PNG_H
-#define SMI_BENCHMARK_PAPER_RENDER_PNG_H
+#ifndef SMI_APPS_COMMON_RENDER_PNG_H
+#define SMI_APPS_COMMON_RENDER_PNG_H
 
 #include <zlib.h>
 
@@ -503,4 +503,4 @@ inline void draw_quality_legend(Image& image, int x, int y)
 
 } // namespace paper
 
-#endif // SMI_BENCHMARK_PAPER_RENDER_PNG_H
+#endif // SMI_APPS_COMMON_RENDER_PNG_H
