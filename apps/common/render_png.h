@@ -79,8 +79,9 @@ public:
     }
   }
 
-  // PNG, 8-bit RGB, no interlace, filter 0 on every row.
-  bool write_png(const std::string& path) const
+  // The bytes of a PNG file, 8-bit RGB, no interlace, filter 0 on every row;
+  // empty when zlib fails.
+  std::vector<std::uint8_t> png_bytes() const
   {
     std::vector<std::uint8_t> raw;
     raw.reserve(std::size_t(height_) * (1 + 3 * std::size_t(width_)));
@@ -97,7 +98,7 @@ public:
     }
     uLongf packed_size = compressBound(uLong(raw.size()));
     std::vector<std::uint8_t> packed(packed_size);
-    if(compress2(packed.data(), &packed_size, raw.data(), uLong(raw.size()), 9) != Z_OK) return false;
+    if(compress2(packed.data(), &packed_size, raw.data(), uLong(raw.size()), 9) != Z_OK) return {};
     packed.resize(packed_size);
 
     std::vector<std::uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -118,6 +119,14 @@ public:
     chunk("IHDR", header);
     chunk("IDAT", packed);
     chunk("IEND", {});
+    return file;
+  }
+
+  // png_bytes() written to `path`.
+  bool write_png(const std::string& path) const
+  {
+    const std::vector<std::uint8_t> file = png_bytes();
+    if(file.empty()) return false;
     std::FILE* out = std::fopen(path.c_str(), "wb");
     if(!out) return false;
     const bool ok = std::fwrite(file.data(), 1, file.size(), out) == file.size();

@@ -5,18 +5,25 @@
 //
 //   meshimprove smooth   [--method M] [--iterations N] [--threads N] [--quiet] [--in-place]
 //                        [--acceptance A] [--step-halvings N] [--max-deviation R] [--max-normal-change D]
-//                        [--min-gain Q] [--slide-border] [--sharp-angle D] IN OUT
+//                        [--min-gain Q] [--slide-border] [--sharp-angle D] [--project P]
+//                        [--report FILE] [--png FILE.png] IN OUT
 //   meshimprove quality  IN [--json]
 //   meshimprove compare  ORIGINAL RESULT [--json]
 //   meshimprove generate cubic|sphere|plane [--size N] [--jitter J] [--seed S] [--quiet] OUT
+//   meshimprove render   IN OUT.png [--quiet]
 //
 // Every failure ends with one line "meshimprove: error: ..." on stderr and one
 // of the exit codes of cli_args.h; nothing is allowed to escape main().
 
 #include "cli_args.h"
 #include "mesh_io.h"
+#include "output_file.h"
+#include "progress.h"
 #include "quality_stats.h"
 #include "smoothing_methods.h"
+#ifdef MESHIMPROVE_WITH_PNG
+#include "render_mesh.h"
+#endif
 
 #include <CGAL/Surface_mesh_improvement/generators.h>
 #include <CGAL/Surface_mesh_improvement/measures.h>
@@ -52,14 +59,16 @@ const char* const exit_codes_help =
   "Exit codes:\n"
   "  0  success\n"
   "  1  bad command line: unknown command, option or method, bad value, unsupported\n"
-  "     file extension, OUT the same file as IN without --in-place\n"
+  "     file extension, OUT the same file as IN without --in-place, --project\n"
+  "     with a method other than td, a feature this build lacks (pictures need\n"
+  "     zlib, --project jet needs Eigen: see 'meshimprove --version')\n"
   "  2  cannot read the input, or it is not a valid polygon mesh (no faces, a\n"
   "     coordinate that is not a finite number, a vertex index out of range,\n"
   "     non-manifold or inconsistently oriented faces); for compare, the two\n"
   "     meshes do not have the same vertices and faces\n"
   "  3  processing error, e.g. a face that is neither a triangle nor a quad, or a\n"
   "     quad given to a method for triangle meshes only\n"
-  "  4  cannot write the output\n";
+  "  4  cannot write the output (OUT, the --report or the --png file)\n";
 
 const char* const formats_help =
   "Files: OFF, OBJ, PLY or STL, told apart by the extension (in any case).\n"
@@ -81,6 +90,17 @@ constexpr bool has_threads = true;
 #else
 constexpr bool has_threads = false;
 #endif
+#ifdef MESHIMPROVE_WITH_PNG
+constexpr bool has_png = true;
+#else
+constexpr bool has_png = false;
+#endif
+#ifdef CGAL_EIGEN3_ENABLED
+constexpr bool has_jet = true;
+#else
+constexpr bool has_jet = false;
+#endif
+
 
 // `text` broken into lines of at most `width` characters, the first starting
 // after `first_prefix`, the others after `prefix`.
@@ -119,10 +139,12 @@ void print_main_help(std::ostream& os)
         "  meshimprove smooth [--method M] [--iterations N] [--threads N] [--quiet] [--in-place]\n"
         "                     [--acceptance A] [--step-halvings N] [--max-deviation R]\n"
         "                     [--max-normal-change D] [--min-gain Q] [--slide-border]\n"
-        "                     [--sharp-angle D] IN OUT\n"
+        "                     [--sharp-angle D] [--project none|tangent|jet]\n"
+        "                     [--report FILE] [--png FILE.png] IN OUT\n"
         "  meshimprove quality IN [--json]\n"
         "  meshimprove compare ORIGINAL RESULT [--json]\n"
         "  meshimprove generate cubic|sphere|plane [--size N] [--jitter J] [--seed S] [--quiet] OUT\n"
+        "  meshimprove render IN OUT.png [--quiet]\n"
         "  meshimprove <command> --help\n"
         "  meshimprove --help | --version\n"
         "\n"
@@ -133,6 +155,7 @@ void print_main_help(std::ostream& os)
         "  compare    print how much RESULT differs from ORIGINAL (volume, normals,\n"
         "             dihedral angles, curvatures, deviation) and the quality of both\n"
         "  generate   write one of the built-in test meshes\n"
+        "  render     draw a mesh coloured by the signed quality of its faces, as PNG\n"
         "\n"
      << formats_help
      << "\n"
@@ -143,6 +166,12 @@ void print_main_help(std::ostream& os)
         "  meshimprove smooth --iterations 20 --max-deviation 0.001 grid.off bounded.off\n"
         "  meshimprove quality smoothed.off --json\n"
         "  meshimprove compare grid.off smoothed.off\n"
+        "  meshimprove smooth --iterations 5 --project jet --report report.json \\\n"
+        "                     --png before_after.png grid.off on_surface.off\n"
+        "  meshimprove render smoothed.off smoothed.png\n"
+        "\n"
+        "smooth draws a progress bar on stderr when stderr is a terminal (not when it\n"
+        "is a pipe or a file, nor with --quiet).\n"
         "\n"
      << exit_codes_help;
 }
@@ -166,7 +195,26 @@ void print_smooth_help(std::ostream& os)
         "                   result is the same, byte for byte, for every N"
      << (has_threads ? "" : " (this build\n                   has no TBB: it always runs on one thread)") << "\n"
      << "  --in-place       allow OUT to be the same file as IN (it is then replaced)\n"
-        "  --quiet          print nothing on success\n"
+        "  --quiet          print nothing on success (errors only), and no progress bar\n"
+        "  --report FILE    also write what 'meshimprove compare IN OUT' measures (quality\n"
+        "                   before and after, volume, normal, dihedral and curvature\n"
+        "                   changes, deviation), with the method, the passes, the moves\n"
+        "                   and the projection fallbacks: one JSON object on one line\n"
+        "                   when FILE ends in .json (the keys \"input\", \"output\",\n"
+        "                   \"method\", \"iterations\", \"passes\", \"moves\",\n"
+        "                   \"free_vertices\", \"projection\", \"projection_fallbacks\",\n"
+        "                   then those of 'compare --json'), else text\n"
+        "  --png FILE.png   also write a 1200 x 600 picture: IN and OUT side by side, each\n"
+        "                   face coloured by its signed quality along the reference\n"
+        "                   normals of IN (the summary's columns), with the colour scale\n"
+        "  --project P      (--method td only) where TD's candidate position goes before\n"
+        "                   the quality check: none (the paper's TD, the default), tangent\n"
+        "                   (the move projected onto the tangent plane of IN at the\n"
+        "                   vertex) or jet (onto a degree-3 polynomial surface fitted to\n"
+        "                   the 2-ring of the vertex in IN, CGAL's Monge_via_jet_fitting),\n"
+        "                   so that the vertices stay on the smooth surface IN samples.\n"
+        "                   The summary and the report count the vertices that fell\n"
+        "                   back (jet: to degree 2, or to plain TD; tangent: to plain TD)\n"
         "  -h, --help       show this help\n"
         "\n"
         "Control of the moves (every method; each is off unless given):\n";
@@ -243,6 +291,14 @@ void print_smooth_help(std::ostream& os)
         "  meshimprove smooth --iterations 100 --min-gain 1e-4 --acceptance relaxed \\\n"
         "                     --step-halvings 3 in.off out.off\n"
         "  meshimprove smooth --sharp-angle 60 --slide-border in.off out.off\n"
+        "  meshimprove smooth --iterations 5 --project jet in.off out.off\n"
+        "  meshimprove smooth --iterations 5 --report report.json --png before_after.png \\\n"
+        "                     in.off out.off\n"
+        "\n"
+        "On a terminal, a progress bar on stderr follows the passes; it is erased when\n"
+        "the run ends. It is not drawn when stderr is a pipe or a file, nor with --quiet.\n"
+        "The report and the picture are written like OUT: to a temporary file renamed\n"
+        "onto FILE; they must not be IN or OUT.\n"
         "\n"
      << exit_codes_help;
 }
@@ -352,6 +408,35 @@ void print_generate_help(std::ostream& os)
      << exit_codes_help;
 }
 
+void print_render_help(std::ostream& os)
+{
+  os << "Usage: meshimprove render IN OUT.png [--quiet]\n"
+        "\n"
+        "Draws the mesh IN into an 800 x 600 PNG picture, each face coloured by its\n"
+        "signed quality k (as 'meshimprove quality IN' measures it) in the paper's bins:\n"
+        "k < 0 black, then red [0, 0.2), orange, yellow, light green and green [0.8, 1];\n"
+        "grey when a face is neither a triangle nor a quad. The colour scale is drawn\n"
+        "below, the minimum and mean quality and the inverted faces above. The view\n"
+        "depends on the mesh only (the same file gives the same picture): orthographic,\n"
+        "with up the coordinate axis onto whose normal plane the faces project with the\n"
+        "largest area (a height field is seen from above), turned by 30 degrees about\n"
+        "it and looking down from 50 degrees; flat shading, the edges drawn when the\n"
+        "faces cover about 60 pixels each, inverted faces drawn in front of the faces\n"
+        "they fold onto.\n"
+        "OUT is written to a temporary file renamed onto it.\n"
+        "\n"
+        "Options:\n"
+        "  --quiet      print nothing on success\n"
+        "  -h, --help   show this help\n"
+        "\n"
+        "Examples:\n"
+        "  meshimprove render mesh.off mesh.png\n"
+        "  meshimprove render smoothed.off smoothed.png\n"
+        "  meshimprove smooth --iterations 5 --png before_after.png mesh.off smoothed.off\n"
+        "\n"
+     << exit_codes_help;
+}
+
 // "--help" anywhere before "--" wins over everything else, even a bad option,
 // so that help is always one flag away.
 bool wants_help(const std::vector<std::string>& args)
@@ -437,28 +522,39 @@ Face_normal_map reference_normals_of(Mesh& mesh)
   return normals;
 }
 
-// The minimum and mean signed quality and the inverted faces (k < 0) of `mesh`,
-// each face measured along `normals` rather than along reference normals of
-// its own: the summary of `smooth` measures IN and OUT along the same ones.
-// The histogram is left empty (the summary does not print it).
-Quality_statistics quality_along(const Mesh& mesh, const Face_normal_map& normals)
+// The signed quality of each face of `mesh`, in the order of mesh.faces(),
+// measured along `normals` rather than along reference normals of its own:
+// the summary and the picture of `smooth` measure IN and OUT along the same ones.
+std::vector<double> face_qualities_along(const Mesh& mesh, const Face_normal_map& normals)
 {
-  Quality_statistics s;
-  double sum = 0;
-  s.min_quality = HUGE_VAL;
+  std::vector<double> quality;
+  quality.reserve(mesh.number_of_faces());
   std::vector<Point> corners;
   for(Mesh::Face_index f : mesh.faces())
   {
     corners.clear();
     for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.push_back(mesh.point(v));
-    double k = 0;
     if(corners.size() == 3)
-      k = SMI::triangle_signed_quality(corners[0], corners[1], corners[2], normals[f]);
+      quality.push_back(SMI::triangle_signed_quality(corners[0], corners[1], corners[2], normals[f]));
     else if(corners.size() == 4)
-      k = SMI::quad_signed_quality(corners[0], corners[1], corners[2], corners[3], normals[f]);
+      quality.push_back(SMI::quad_signed_quality(corners[0], corners[1], corners[2], corners[3], normals[f]));
     else
       throw Cli_error(exit_processing_error, "face " + std::to_string(std::size_t(f)) + " has " +
                                                std::to_string(corners.size()) + " sides; only triangles and quads have a signed quality");
+  }
+  return quality;
+}
+
+// The minimum and mean signed quality and the inverted faces (k < 0) of the
+// faces of `quality` (face_qualities_along()). The histogram is left empty
+// (the summary does not print it).
+Quality_statistics quality_of(const std::vector<double>& quality)
+{
+  Quality_statistics s;
+  double sum = 0;
+  s.min_quality = HUGE_VAL;
+  for(double k : quality)
+  {
     ++s.number_of_faces;
     sum += k;
     s.min_quality = (std::min)(s.min_quality, k);
@@ -494,6 +590,259 @@ double surface_bounding_box_diagonal(const Mesh& mesh)
 
 std::string number_text(double x) { return format_number(x, 6); }
 
+std::string polygon_text(const Polygon& polygon)
+{
+  std::string text = "(";
+  for(std::size_t k = 0; k < polygon.size(); ++k) text += (k ? " " : "") + std::to_string(polygon[k]);
+  return text + ")";
+}
+
+// compare works on a smoothing result: the same vertices and the same faces,
+// in the same order, as the original. Exit code 2 otherwise.
+void require_same_connectivity(const Polygon_soup& original, const std::string& original_path,
+                               const Polygon_soup& result, const std::string& result_path)
+{
+  const std::string prefix =
+    in_quotes(original_path) + " and " + in_quotes(result_path) + " are not the same mesh with moved vertices: ";
+  const auto counts = [](const Polygon_soup& soup) {
+    const std::size_t nv = soup.points.size(), nf = soup.polygons.size();
+    return std::to_string(nv) + (nv == 1 ? " vertex and " : " vertices and ") + std::to_string(nf) +
+           (nf == 1 ? " face" : " faces");
+  };
+  if(original.points.size() != result.points.size() || original.polygons.size() != result.polygons.size())
+    throw Cli_error(exit_bad_input, prefix + counts(original) + " against " + counts(result));
+  for(std::size_t f = 0; f < original.polygons.size(); ++f)
+    if(original.polygons[f] != result.polygons[f])
+      throw Cli_error(exit_bad_input, prefix + "face " + std::to_string(f) + " is " + polygon_text(original.polygons[f]) +
+                                        " in the first and " + polygon_text(result.polygons[f]) + " in the second");
+}
+
+// The soup without its isolated vertices (in no face), renumbered in their
+// order: they are not part of the surface, and would count in the deviation
+// and the bounding box. Two soups with the same faces lose the same vertices.
+Polygon_soup without_isolated_vertices(const Polygon_soup& soup)
+{
+  const std::size_t unused = std::size_t(-1);
+  std::vector<std::size_t> new_index(soup.points.size(), unused);
+  for(const Polygon& polygon : soup.polygons)
+    for(std::size_t v : polygon) new_index[v] = 0;
+  Polygon_soup kept;
+  for(std::size_t v = 0; v < soup.points.size(); ++v)
+    if(new_index[v] != unused)
+    {
+      new_index[v] = kept.points.size();
+      kept.points.push_back(soup.points[v]);
+    }
+  kept.polygons = soup.polygons;
+  for(Polygon& polygon : kept.polygons)
+    for(std::size_t& v : polygon) v = new_index[v];
+  return kept;
+}
+
+std::string change_json(const SMI::Change& c)
+{
+  return "{\"max\": " + json_number(c.max) + ", \"mean\": " + json_number(c.mean) + "}";
+}
+
+// What `compare` measures, and `smooth --report` writes.
+struct Comparison
+{
+  std::size_t vertices = 0, isolated = 0, faces = 0;
+  SMI::Shape_change change;
+  std::optional<Quality_statistics> quality_original, quality_result; // none unless triangles and quads only
+};
+
+Comparison compared(const Polygon_soup& original_soup, const std::string& original_path, const Polygon_soup& result_soup,
+                    const std::string& result_path)
+{
+  require_same_connectivity(original_soup, original_path, result_soup, result_path);
+  const Mesh original = mesh_from_soup(without_isolated_vertices(original_soup), original_path);
+  const Mesh result = mesh_from_soup(without_isolated_vertices(result_soup), result_path);
+  Comparison c;
+  c.vertices = original.number_of_vertices();
+  c.isolated = original_soup.points.size() - original.number_of_vertices();
+  c.faces = original.number_of_faces();
+  c.change = processing("cannot compare the meshes", [&] { return SMI::shape_change(original, result); });
+  if(has_signed_quality(original))
+  {
+    c.quality_original = measured_quality(original, "cannot measure the quality of " + in_quotes(original_path));
+    c.quality_result = measured_quality(result, "cannot measure the quality of " + in_quotes(result_path));
+  }
+  return c;
+}
+
+// The keys of `compare --json`, without the braces around them.
+std::string comparison_json_members(const Comparison& c)
+{
+  std::ostringstream os;
+  os << "\"volume_change_percent\": " << json_number(c.change.volume_change_percent)
+     << ", \"normal_change_deg\": " << change_json(c.change.vertex_normal_degrees)
+     << ", \"dihedral_change_deg\": " << change_json(c.change.dihedral_angle_degrees)
+     << ", \"gaussian_curvature_change\": " << change_json(c.change.gaussian_curvature)
+     << ", \"mean_curvature_change\": " << change_json(c.change.mean_curvature)
+     << ", \"deviation\": " << change_json(c.change.deviation)
+     << ", \"relative_deviation\": " << change_json(c.change.relative_deviation)
+     << ", \"quality_original\": " << (c.quality_original ? quality_json(*c.quality_original) : std::string("null"))
+     << ", \"quality_result\": " << (c.quality_result ? quality_json(*c.quality_result) : std::string("null"));
+  return os.str();
+}
+
+// The table of `compare`.
+void print_comparison_text(std::ostream& os, const Comparison& c, const std::string& original_path,
+                           const std::string& result_path)
+{
+  char line[160];
+  os << "compare: " << in_quotes(original_path) << " -> " << in_quotes(result_path) << ", " << c.vertices << " vertices";
+  if(c.isolated > 0) os << " (" << c.isolated << " isolated left out)";
+  os << ", " << c.faces << " faces\n";
+  std::snprintf(line, sizeof(line), "  volume change        %14.6g %%\n", c.change.volume_change_percent);
+  os << line;
+  std::snprintf(line, sizeof(line), "  change               %14s %14s\n", "max", "mean");
+  os << line;
+  const auto change_row = [&](const char* name, const SMI::Change& x) {
+    std::snprintf(line, sizeof(line), "  %-20s %14.6g %14.6g\n", name, x.max, x.mean);
+    os << line;
+  };
+  change_row("normal (deg)", c.change.vertex_normal_degrees);
+  change_row("dihedral (deg)", c.change.dihedral_angle_degrees);
+  change_row("gaussian curvature", c.change.gaussian_curvature);
+  change_row("mean curvature", c.change.mean_curvature);
+  change_row("deviation", c.change.deviation);
+  change_row("relative deviation", c.change.relative_deviation);
+  std::snprintf(line, sizeof(line), "  quality              %14s %14s\n", "original", "result");
+  os << line;
+  std::snprintf(line, sizeof(line), "  min                  %14s %14s\n",
+                quality_cell(c.quality_original, &Quality_statistics::min_quality).c_str(),
+                quality_cell(c.quality_result, &Quality_statistics::min_quality).c_str());
+  os << line;
+  std::snprintf(line, sizeof(line), "  mean                 %14s %14s\n",
+                quality_cell(c.quality_original, &Quality_statistics::mean_quality).c_str(),
+                quality_cell(c.quality_result, &Quality_statistics::mean_quality).c_str());
+  os << line;
+  std::snprintf(line, sizeof(line), "  inverted faces       %14s %14s\n",
+                count_cell(c.quality_original, &Quality_statistics::inverted_faces).c_str(),
+                count_cell(c.quality_result, &Quality_statistics::inverted_faces).c_str());
+  os << line;
+  if(c.quality_original)
+    for(std::size_t b = 0; b < number_of_bins; ++b)
+    {
+      std::snprintf(line, sizeof(line), "  %-16s (%%)  %14.2f %14.2f\n", bin_labels[b],
+                    c.quality_original->histogram_percent[b], c.quality_result->histogram_percent[b]);
+      os << line;
+    }
+  else
+    os << "  (quality is defined for triangles and quads only)\n";
+}
+
+// A file named by --report or --png: it must be writable, and be neither IN,
+// OUT nor the other one of the two.
+void check_side_output(const std::optional<std::string>& path, const std::string& option,
+                       const std::vector<std::string>& others, const std::string& command)
+{
+  if(!path) return;
+  if(path->empty()) throw usage_error(command, "option '" + option + "' needs a file name");
+  for(const std::string& other : others)
+  {
+    if(other.empty()) continue;
+    std::error_code ec1, ec2;
+    const fs::path a = fs::weakly_canonical(*path, ec1), b = fs::weakly_canonical(other, ec2);
+    if(same_file(*path, other) || (!ec1 && !ec2 && a == b))
+      throw usage_error(command, "the file of '" + option + "' " + in_quotes(*path) + " is also " + in_quotes(other));
+  }
+  check_output_location(*path);
+}
+
+const char* projection_name(SMI::Projection p)
+{
+  switch(p)
+  {
+    case SMI::Projection::NONE: return "none";
+    case SMI::Projection::TANGENT_PLANE: return "tangent";
+    case SMI::Projection::JET: return "jet";
+  }
+  return "none";
+}
+
+const char* projection_fallback_meaning(SMI::Projection p)
+{
+  switch(p)
+  {
+    case SMI::Projection::NONE: return "no projection";
+    case SMI::Projection::TANGENT_PLANE: return "no tangent plane: plain TD";
+    case SMI::Projection::JET: return "a degree-2 jet, or none and plain TD";
+  }
+  return "";
+}
+
+// A JSON string, with the quotes.
+std::string json_string(const std::string& text)
+{
+  std::string json = "\"";
+  for(const char c : text)
+  {
+    if(c == '"' || c == '\\')
+      json += std::string("\\") + c;
+    else if(static_cast<unsigned char>(c) < 0x20)
+    {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", unsigned(static_cast<unsigned char>(c)));
+      json += escaped;
+    }
+    else
+      json += c;
+  }
+  return json + "\"";
+}
+
+// What `smooth --report` says of the run, beyond the comparison.
+struct Smooth_run
+{
+  const std::string& in;
+  const std::string& out;
+  const char* method;
+  const Smoothing_options& options;
+  bool projection_given;
+  const SMI::Improvement_report& report;
+};
+
+// The report as one JSON object on one line: the run, then the keys of `compare --json`.
+std::string smooth_report_json(const Smooth_run& run, const Comparison& c)
+{
+  std::ostringstream os;
+  os << "{\"input\": " << json_string(run.in) << ", \"output\": " << json_string(run.out)
+     << ", \"method\": " << json_string(run.method) << ", \"iterations\": " << run.options.iterations
+     << ", \"passes\": " << run.report.number_of_passes() << ", \"moves\": " << run.report.number_of_moves()
+     << ", \"free_vertices\": " << run.report.number_of_free_vertices
+     << ", \"projection\": " << json_string(projection_name(run.options.projection))
+     << ", \"projection_fallbacks\": " << run.report.number_of_projection_fallbacks << ", "
+     << comparison_json_members(c) << "}\n";
+  return os.str();
+}
+
+// The report as text: the run, then the table of `compare`.
+std::string smooth_report_text(const Smooth_run& run, const Comparison& c)
+{
+  std::ostringstream os;
+  os << "meshimprove smooth report\n"
+     << "  input       " << in_quotes(run.in) << "\n"
+     << "  output      " << in_quotes(run.out) << "\n"
+     << "  method      " << run.method << ", " << run.report.number_of_passes() << " of " << run.options.iterations
+     << " passes, " << run.report.number_of_moves() << " moves, " << run.report.number_of_free_vertices
+     << " free vertices\n"
+     << "  projection  " << projection_name(run.options.projection);
+  if(run.projection_given) os << ", " << run.report.number_of_projection_fallbacks << " fallbacks";
+  os << "\n";
+  print_comparison_text(os, c, run.in, run.out);
+  return os.str();
+}
+
+// The bytes of a picture, written atomically; exit code 3 if zlib failed.
+void write_picture(const std::vector<std::uint8_t>& png, const std::string& path)
+{
+  if(png.empty()) throw Cli_error(exit_processing_error, in_quotes(path) + ": cannot compress the picture");
+  write_bytes_atomically(png.data(), png.size(), path);
+}
+
 int run_smooth(const std::vector<std::string>& args)
 {
   const std::string command = "smooth";
@@ -514,7 +863,10 @@ int run_smooth(const std::vector<std::string>& args)
                              {"--max-normal-change", true},
                              {"--min-gain", true},
                              {"--slide-border", false},
-                             {"--sharp-angle", true}},
+                             {"--sharp-angle", true},
+                             {"--project", true},
+                             {"--report", true},
+                             {"--png", true}},
                             command);
   expect_positionals(arguments, 2, "IN and OUT", command);
   const std::string in = arguments.positional()[0], out = arguments.positional()[1];
@@ -559,16 +911,42 @@ int run_smooth(const std::vector<std::string>& args)
                                             [](double d) { return d > 0 && d <= 180; }, "a number in (0, 180]", command))
       : std::nullopt;
   const bool bounded = max_deviation || arguments.has("--max-normal-change");
+  if(const auto p = arguments.value("--project"))
+  {
+    if(*p == "none")
+      options.projection = SMI::Projection::NONE;
+    else if(*p == "tangent")
+      options.projection = SMI::Projection::TANGENT_PLANE;
+    else if(*p == "jet")
+      options.projection = SMI::Projection::JET;
+    else
+      throw usage_error(command, "option '--project' needs none, tangent or jet, got '" + *p + "'");
+    if(std::string(method->name) != "td")
+      throw usage_error(command, "option '--project' works with --method td only, not with " + std::string(method->name));
+    if(options.projection == SMI::Projection::JET && !has_jet)
+      throw usage_error(command, "this meshimprove was built without Eigen: '--project jet' is not available");
+  }
+  const std::optional<std::string> report_path = arguments.value("--report"), png_path = arguments.value("--png");
 
   require_format(in, command);
   require_format(out, command);
   if(!arguments.has("--in-place") && same_file(in, out))
     throw usage_error(command, "OUT " + in_quotes(out) + " is the same file as IN; give --in-place to overwrite it");
   check_output_location(out);
+  check_side_output(report_path, "--report", {in, out}, command);
+  if(png_path)
+  {
+    if(!has_png) throw usage_error(command, "this meshimprove was built without zlib: '--png' is not available");
+    if(!has_extension(*png_path, ".png"))
+      throw usage_error(command, "option '--png' needs a file name ending in .png, got '" + *png_path + "'");
+    check_side_output(png_path, "--png", {in, out, report_path.value_or(std::string())}, command);
+  }
 
   Polygon_soup soup = read_polygon_soup_checked(in);
   check_soup_fits(soup, out);
   Mesh mesh = mesh_from_soup(soup, in);
+  // What the report compares the result with, and the left panel of the picture.
+  const std::optional<Polygon_soup> input_soup = report_path ? std::optional<Polygon_soup>(soup) : std::nullopt;
 
   // --max-deviation is relative to the diagonal of the box of the vertices on a
   // face, as `compare` measures it. The library's maximum_relative_deviation
@@ -604,20 +982,56 @@ int run_smooth(const std::vector<std::string>& args)
   // Quality is defined for triangles and quads only; a plain smoother can
   // still work on other polygons, the summary then says "n/a". Both columns
   // are measured along the input's reference normals.
-  const bool measurable = !quiet && has_signed_quality(mesh);
+  const bool measurable = (!quiet || png_path) && has_signed_quality(mesh);
   std::optional<Face_normal_map> reference;
   std::optional<Quality_statistics> before, after;
+  std::vector<double> quality_before, quality_after;
   if(measurable)
   {
     reference = reference_normals_of(mesh);
-    before = quality_along(mesh, *reference);
+    quality_before = face_qualities_along(mesh, *reference);
+    before = quality_of(quality_before);
+  }
+  const std::optional<Mesh> mesh_before = png_path ? std::optional<Mesh>(mesh) : std::nullopt;
+
+  // The progress bar, on a terminal only; the smoothers call it after every
+  // pass and every 16384 vertices.
+  Progress_bar progress(!quiet && options.iterations > 0 && stderr_is_terminal(), "smooth", options.iterations);
+  if(progress.enabled())
+  {
+    options.callback = [&progress](double share) { return progress.update(share); };
+    progress.update(0);
   }
   const SMI::Improvement_report report = processing(
     "smoothing failed", [&] { return with_threads(threads, [&] { return method->run(mesh, options); }); });
-  if(measurable) after = quality_along(mesh, *reference);
+  progress.finish();
+  if(measurable)
+  {
+    quality_after = face_qualities_along(mesh, *reference);
+    after = quality_of(quality_after);
+  }
 
   copy_positions(mesh, soup);
   write_polygon_soup_atomically(soup, out);
+  if(report_path)
+  {
+    const Comparison comparison = compared(*input_soup, in, soup, out);
+    Smooth_run run{in, out, method->name, options, arguments.has("--project"), report};
+    write_text_atomically(has_extension(*report_path, ".json") ? smooth_report_json(run, comparison)
+                                                                : smooth_report_text(run, comparison),
+                          *report_path);
+  }
+#ifdef MESHIMPROVE_WITH_PNG
+  if(png_path)
+  {
+    const std::string title = fs::path(in).filename().string() + " -> " + fs::path(out).filename().string() + ": " +
+                              method->name + ", " + std::to_string(report.number_of_passes()) + " passes";
+    const std::vector<Picture_panel> panels = {
+      {&*mesh_before, quality_before, "before: " + quality_caption(quality_before, measurable)},
+      {&mesh, quality_after, "after: " + quality_caption(quality_after, measurable)}};
+    write_picture(picture_png(panels, picture_view(*mesh_before), title, 1200, 600), *png_path);
+  }
+#endif
 
   if(quiet) return exit_success;
   std::ostringstream os;
@@ -677,6 +1091,10 @@ int run_smooth(const std::vector<std::string>& args)
     }
   }
   if(options.step_halvings > 0) os << "  moves kept after step halving: " << report.moves_after_step_halving << "\n";
+  if(arguments.has("--project"))
+    os << "  projection " << projection_name(options.projection) << ": " << report.number_of_projection_fallbacks
+       << " of " << report.number_of_free_vertices << " free vertices fell back (" << projection_fallback_meaning(options.projection)
+       << ")\n";
   if(bounded) os << "  candidate positions refused by the bounds: " << report.moves_refused_by_bounds << "\n";
   if(arguments.has("--min-gain") && method->quality_check)
   {
@@ -707,6 +1125,8 @@ int run_smooth(const std::vector<std::string>& args)
   os << line;
   if(!measurable) os << "  (quality is defined for triangles and quads only)\n";
   os << "wrote " << in_quotes(out) << "\n";
+  if(report_path) os << "wrote the report " << in_quotes(*report_path) << "\n";
+  if(png_path) os << "wrote the picture " << in_quotes(*png_path) << "\n";
   std::cout << os.str() << std::flush;
   return exit_success;
 }
@@ -737,60 +1157,6 @@ int run_quality(const std::vector<std::string>& args)
   return exit_success;
 }
 
-std::string polygon_text(const Polygon& polygon)
-{
-  std::string text = "(";
-  for(std::size_t k = 0; k < polygon.size(); ++k) text += (k ? " " : "") + std::to_string(polygon[k]);
-  return text + ")";
-}
-
-// compare works on a smoothing result: the same vertices and the same faces,
-// in the same order, as the original. Exit code 2 otherwise.
-void require_same_connectivity(const Polygon_soup& original, const std::string& original_path,
-                               const Polygon_soup& result, const std::string& result_path)
-{
-  const std::string prefix =
-    in_quotes(original_path) + " and " + in_quotes(result_path) + " are not the same mesh with moved vertices: ";
-  const auto counts = [](const Polygon_soup& soup) {
-    const std::size_t nv = soup.points.size(), nf = soup.polygons.size();
-    return std::to_string(nv) + (nv == 1 ? " vertex and " : " vertices and ") + std::to_string(nf) +
-           (nf == 1 ? " face" : " faces");
-  };
-  if(original.points.size() != result.points.size() || original.polygons.size() != result.polygons.size())
-    throw Cli_error(exit_bad_input, prefix + counts(original) + " against " + counts(result));
-  for(std::size_t f = 0; f < original.polygons.size(); ++f)
-    if(original.polygons[f] != result.polygons[f])
-      throw Cli_error(exit_bad_input, prefix + "face " + std::to_string(f) + " is " + polygon_text(original.polygons[f]) +
-                                        " in the first and " + polygon_text(result.polygons[f]) + " in the second");
-}
-
-// The soup without its isolated vertices (in no face), renumbered in their
-// order: they are not part of the surface, and would count in the deviation
-// and the bounding box. Two soups with the same faces lose the same vertices.
-Polygon_soup without_isolated_vertices(const Polygon_soup& soup)
-{
-  const std::size_t unused = std::size_t(-1);
-  std::vector<std::size_t> new_index(soup.points.size(), unused);
-  for(const Polygon& polygon : soup.polygons)
-    for(std::size_t v : polygon) new_index[v] = 0;
-  Polygon_soup kept;
-  for(std::size_t v = 0; v < soup.points.size(); ++v)
-    if(new_index[v] != unused)
-    {
-      new_index[v] = kept.points.size();
-      kept.points.push_back(soup.points[v]);
-    }
-  kept.polygons = soup.polygons;
-  for(Polygon& polygon : kept.polygons)
-    for(std::size_t& v : polygon) v = new_index[v];
-  return kept;
-}
-
-std::string change_json(const SMI::Change& c)
-{
-  return "{\"max\": " + json_number(c.max) + ", \"mean\": " + json_number(c.mean) + "}";
-}
-
 int run_compare(const std::vector<std::string>& args)
 {
   const std::string command = "compare";
@@ -807,78 +1173,13 @@ int run_compare(const std::vector<std::string>& args)
 
   const Polygon_soup original_soup = read_polygon_soup_checked(original_path);
   const Polygon_soup result_soup = read_polygon_soup_checked(result_path);
-  require_same_connectivity(original_soup, original_path, result_soup, result_path);
-  const Mesh original = mesh_from_soup(without_isolated_vertices(original_soup), original_path);
-  const Mesh result = mesh_from_soup(without_isolated_vertices(result_soup), result_path);
-  const std::size_t isolated = original_soup.points.size() - original.number_of_vertices();
-
-  const SMI::Shape_change change =
-    processing("cannot compare the meshes", [&] { return SMI::shape_change(original, result); });
-  std::optional<Quality_statistics> quality_original, quality_result;
-  if(has_signed_quality(original))
-  {
-    quality_original = measured_quality(original, "cannot measure the quality of " + in_quotes(original_path));
-    quality_result = measured_quality(result, "cannot measure the quality of " + in_quotes(result_path));
-  }
+  const Comparison comparison = compared(original_soup, original_path, result_soup, result_path);
 
   std::ostringstream os;
   if(arguments.has("--json"))
-  {
-    os << "{\"volume_change_percent\": " << json_number(change.volume_change_percent)
-       << ", \"normal_change_deg\": " << change_json(change.vertex_normal_degrees)
-       << ", \"dihedral_change_deg\": " << change_json(change.dihedral_angle_degrees)
-       << ", \"gaussian_curvature_change\": " << change_json(change.gaussian_curvature)
-       << ", \"mean_curvature_change\": " << change_json(change.mean_curvature)
-       << ", \"deviation\": " << change_json(change.deviation)
-       << ", \"relative_deviation\": " << change_json(change.relative_deviation)
-       << ", \"quality_original\": " << (quality_original ? quality_json(*quality_original) : std::string("null"))
-       << ", \"quality_result\": " << (quality_result ? quality_json(*quality_result) : std::string("null")) << "}\n";
-    std::cout << os.str() << std::flush;
-    return exit_success;
-  }
-
-  char line[160];
-  os << "compare: " << in_quotes(original_path) << " -> " << in_quotes(result_path) << ", "
-     << original.number_of_vertices() << " vertices";
-  if(isolated > 0) os << " (" << isolated << " isolated left out)";
-  os << ", " << original.number_of_faces() << " faces\n";
-  std::snprintf(line, sizeof(line), "  volume change        %14.6g %%\n", change.volume_change_percent);
-  os << line;
-  std::snprintf(line, sizeof(line), "  change               %14s %14s\n", "max", "mean");
-  os << line;
-  const auto change_row = [&](const char* name, const SMI::Change& c) {
-    std::snprintf(line, sizeof(line), "  %-20s %14.6g %14.6g\n", name, c.max, c.mean);
-    os << line;
-  };
-  change_row("normal (deg)", change.vertex_normal_degrees);
-  change_row("dihedral (deg)", change.dihedral_angle_degrees);
-  change_row("gaussian curvature", change.gaussian_curvature);
-  change_row("mean curvature", change.mean_curvature);
-  change_row("deviation", change.deviation);
-  change_row("relative deviation", change.relative_deviation);
-  std::snprintf(line, sizeof(line), "  quality              %14s %14s\n", "original", "result");
-  os << line;
-  std::snprintf(line, sizeof(line), "  min                  %14s %14s\n",
-                quality_cell(quality_original, &Quality_statistics::min_quality).c_str(),
-                quality_cell(quality_result, &Quality_statistics::min_quality).c_str());
-  os << line;
-  std::snprintf(line, sizeof(line), "  mean                 %14s %14s\n",
-                quality_cell(quality_original, &Quality_statistics::mean_quality).c_str(),
-                quality_cell(quality_result, &Quality_statistics::mean_quality).c_str());
-  os << line;
-  std::snprintf(line, sizeof(line), "  inverted faces       %14s %14s\n",
-                count_cell(quality_original, &Quality_statistics::inverted_faces).c_str(),
-                count_cell(quality_result, &Quality_statistics::inverted_faces).c_str());
-  os << line;
-  if(quality_original)
-    for(std::size_t b = 0; b < number_of_bins; ++b)
-    {
-      std::snprintf(line, sizeof(line), "  %-16s (%%)  %14.2f %14.2f\n", bin_labels[b], quality_original->histogram_percent[b],
-                    quality_result->histogram_percent[b]);
-      os << line;
-    }
+    os << "{" << comparison_json_members(comparison) << "}\n";
   else
-    os << "  (quality is defined for triangles and quads only)\n";
+    print_comparison_text(os, comparison, original_path, result_path);
   std::cout << os.str() << std::flush;
   return exit_success;
 }
@@ -936,6 +1237,41 @@ int run_generate(const std::vector<std::string>& args)
   return exit_success;
 }
 
+int run_render(const std::vector<std::string>& args)
+{
+  const std::string command = "render";
+  if(wants_help(args))
+  {
+    print_render_help(std::cout);
+    return exit_success;
+  }
+  const Arguments arguments(args, {{"--quiet", false}}, command);
+  expect_positionals(arguments, 2, "IN and OUT.png", command);
+  const std::string in = arguments.positional()[0], out = arguments.positional()[1];
+  require_format(in, command);
+  if(!has_png) throw usage_error(command, "this meshimprove was built without zlib: 'render' is not available");
+  if(!has_extension(out, ".png"))
+    throw usage_error(command, "OUT needs a file name ending in .png, got '" + out + "'");
+  if(same_file(in, out)) throw usage_error(command, "OUT " + in_quotes(out) + " is the same file as IN");
+  check_output_location(out);
+
+  const Polygon_soup soup = read_polygon_soup_checked(in);
+  Mesh mesh = mesh_from_soup(soup, in);
+  // The quality `meshimprove quality IN` measures: along the reference normals of IN.
+  const bool measurable = has_signed_quality(mesh);
+  std::vector<double> quality;
+  if(measurable) quality = face_qualities_along(mesh, reference_normals_of(mesh));
+#ifdef MESHIMPROVE_WITH_PNG
+  const std::vector<Picture_panel> panels = {{&mesh, quality, quality_caption(quality, measurable)}};
+  write_picture(picture_png(panels, picture_view(mesh), fs::path(in).filename().string(), 800, 600), out);
+#endif
+  if(!arguments.has("--quiet"))
+    std::cout << "render: " << in_quotes(in) << ", " << mesh.number_of_faces() << " faces, "
+              << quality_caption(quality, measurable) << ", wrote " << in_quotes(out) << " (800 x 600)\n"
+              << std::flush;
+  return exit_success;
+}
+
 int run(const std::vector<std::string>& args)
 {
   if(args.empty()) throw usage_error("", "no command given");
@@ -950,6 +1286,7 @@ int run(const std::vector<std::string>& args)
       else if(rest[0] == "quality") print_quality_help(std::cout);
       else if(rest[0] == "compare") print_compare_help(std::cout);
       else if(rest[0] == "generate") print_generate_help(std::cout);
+      else if(rest[0] == "render") print_render_help(std::cout);
       else throw usage_error("", "unknown command '" + rest[0] + "'");
       return exit_success;
     }
@@ -958,13 +1295,16 @@ int run(const std::vector<std::string>& args)
   }
   if(command == "--version")
   {
-    std::cout << "meshimprove " MESHIMPROVE_VERSION "\n";
+    std::cout << "meshimprove " MESHIMPROVE_VERSION "\n"
+              << "features: threads " << (has_threads ? "yes" : "no") << ", png " << (has_png ? "yes" : "no")
+              << ", jet " << (has_jet ? "yes" : "no") << "\n";
     return exit_success;
   }
   if(command == "smooth") return run_smooth(rest);
   if(command == "quality") return run_quality(rest);
   if(command == "compare") return run_compare(rest);
   if(command == "generate") return run_generate(rest);
+  if(command == "render") return run_render(rest);
   if(!command.empty() && command[0] == '-') throw usage_error("", "unknown option '" + command + "' (a command must come first)");
   throw usage_error("", "unknown command '" + command + "'");
 }

@@ -15,6 +15,7 @@
 #include <CGAL/Surface_mesh_improvement/back_to_discrete_surface_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/laplacian_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/parameters.h>
+#include <CGAL/Surface_mesh_improvement/projection.h>
 #include <CGAL/Surface_mesh_improvement/smart_laplacian_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
 #include <CGAL/Surface_mesh_improvement/weighted_angle_based_smoothing.h>
@@ -22,6 +23,7 @@
 #include <CGAL/tags.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,8 @@ struct Smoothing_options
   double minimum_quality_gain = -HUGE_VAL;           // --min-gain
   bool slide_border = false;                         // --slide-border
   Mesh::Property_map<Mesh::Edge_index, bool> feature_edges; // --sharp-angle; must be a valid map of the mesh
+  SMI::Projection projection = SMI::Projection::NONE; // --project; only trapezium_drawing() reads it
+  std::function<bool(double)> callback;              // the progress bar; empty when there is none
 };
 
 using Smoother = SMI::Improvement_report (*)(Mesh& mesh, const Smoothing_options& options);
@@ -70,7 +74,7 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
 {
   namespace P = SMI::parameters;
   const auto cgal_parameters =
-    CGAL::parameters::number_of_iterations(o.iterations).edge_is_constrained_map(o.feature_edges);
+    CGAL::parameters::number_of_iterations(o.iterations).edge_is_constrained_map(o.feature_edges).callback(o.callback);
   const auto np = P::acceptance_rule(
     o.acceptance,
     P::step_halvings(
@@ -81,7 +85,9 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
           o.maximum_deviation,
           P::maximum_normal_change(
             o.maximum_normal_change,
-            P::minimum_quality_gain(o.minimum_quality_gain, P::slide_border(o.slide_border, cgal_parameters)))))));
+            P::minimum_quality_gain(
+              o.minimum_quality_gain,
+              P::slide_border(o.slide_border, P::projection(o.projection, cgal_parameters))))))));
   return smoother(mesh, np);
 }
 
