@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -1386,6 +1388,357 @@ TEST_F(Cli, NoCommandIsAnError)
   EXPECT_EQ(r.exit_code, 1);
   ASSERT_EQ(r.err_lines().size(), 1u);
   EXPECT_EQ(r.err.rfind("meshimprove: error: ", 0), 0u);
+}
+
+// ---------------------------------------------------------------- pictures, reports, progress, projection
+
+struct Png_header
+{
+  bool signature = false, ends_with_iend = false;
+  std::uint32_t width = 0, height = 0;
+};
+
+// The PNG signature, the size in the IHDR chunk (the first, as the format
+// requires) and the IEND chunk at the end.
+Png_header png_header(const std::string& bytes)
+{
+  Png_header h;
+  const std::string signature = "\x89PNG\r\n\x1a\n";
+  h.signature = bytes.compare(0, signature.size(), signature) == 0;
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for(std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  if(bytes.size() >= 24 && bytes.compare(12, 4, "IHDR") == 0)
+  {
+    h.width = be32(16);
+    h.height = be32(20);
+  }
+  h.ends_with_iend = bytes.size() >= 12 && bytes.compare(bytes.size() - 8, 4, "IEND") == 0;
+  return h;
+}
+
+// Mean of |z - (4 x^3 + 6 y^3)| over the vertices of an OFF file: how far a
+// smoothed cubic grid (generate cubic) is from its analytic surface, along z.
+double mean_cubic_height_error(const std::string& off)
+{
+  const Soup soup = parse_off(off);
+  double sum = 0;
+  for(const auto& c : soup.coordinates)
+  {
+    const double x = std::stod(c[0]), y = std::stod(c[1]), z = std::stod(c[2]);
+    sum += std::abs(z - (4 * x * x * x + 6 * y * y * y));
+  }
+  return soup.coordinates.empty() ? std::nan("") : sum / double(soup.coordinates.size());
+}
+
+// The number before `suffix` in `text` (after the last space before it); -1 when missing.
+long number_before(const std::string& text, const std::string& suffix)
+{
+  const auto at = text.find(suffix);
+  if(at == std::string::npos) return -1;
+  const auto space = text.rfind(' ', at - 1);
+  return std::stol(text.substr(space + 1, at - space - 1));
+}
+
+bool built_with(const Cli& cli, const std::string& feature);
+
+TEST_F(Cli, VersionListsTheFeaturesOfTheBuild)
+{
+  const std::string version = ok("--version");
+  EXPECT_EQ(version.rfind("meshimprove ", 0), 0u) << version;
+  for(const char* feature : {"threads ", "png ", "jet "})
+    EXPECT_NE(version.find(feature), std::string::npos) << feature << " in " << version;
+}
+
+TEST_F(Cli, HelpDocumentsRenderReportPngProjectAndTheProgressBar)
+{
+  const std::string help = ok("--help");
+  for(const char* word : {"render", "--report", "--png", "--project", "progress bar", "terminal"})
+    EXPECT_NE(help.find(word), std::string::npos) << word;
+  const std::string render = ok("render --help");
+  for(const char* word : {"Usage: meshimprove render IN OUT.png", "800 x 600", "Examples:", "Exit codes", "--quiet"})
+    EXPECT_NE(render.find(word), std::string::npos) << word;
+  EXPECT_EQ(ok("help render"), render);
+  const std::string smooth = ok("smooth --help");
+  for(const char* option : {"--report", "--png", "--project"})
+  {
+    EXPECT_NE(smooth.find("\n  " + std::string(option) + " "), std::string::npos) << option;
+    EXPECT_NE(smooth.substr(smooth.find("Examples:")).find(std::string(option) + " "), std::string::npos) << option;
+  }
+  for(const char* word : {"none", "tangent", "jet", "--method td only", "fell", "progress bar", "1200 x 600"})
+    EXPECT_NE(smooth.find(word), std::string::npos) << word;
+}
+
+TEST_F(Cli, RenderWritesADeterministicPngOfTheDocumentedSize)
+{
+  if(!built_with(*this, "png")) GTEST_SKIP() << "built without zlib";
+  ok("generate sphere --size 2 --quiet " + q(file("sphere.off")));
+  const std::string said = ok("render " + q(file("sphere.off")) + " " + q(file("sphere.png")));
+  EXPECT_NE(said.find("wrote"), std::string::npos) << said;
+  EXPECT_NE(said.find("320 faces"), std::string::npos) << said;
+  const std::string png = read_file(file("sphere.png"));
+  const Png_header h = png_header(png);
+  EXPECT_TRUE(h.signature);
+  EXPECT_TRUE(h.ends_with_iend);
+  EXPECT_EQ(h.width, 800u);
+  EXPECT_EQ(h.height, 600u);
+  // The same mesh, the same picture; another mesh, another picture.
+  EXPECT_EQ(ok("render --quiet " + q(file("sphere.off")) + " " + q(file("again.png"))), "");
+  EXPECT_EQ(read_file(file("again.png")), png);
+  ok("smooth --quiet --iterations 3 " + q(file("sphere.off")) + " " + q(file("smoothed.off")));
+  ok("render --quiet " + q(file("smoothed.off")) + " " + q(file("smoothed.png")));
+  EXPECT_NE(read_file(file("smoothed.png")), png);
+  expect_no_leftover_temporaries();
+}
+
+TEST_F(Cli, RenderTakesQuadsAndOtherPolygons)
+{
+  if(!built_with(*this, "png")) GTEST_SKIP() << "built without zlib";
+  write_file(file("mixed.off"), mixed_mesh_off());
+  const std::string said = ok("render " + q(file("mixed.off")) + " " + q(file("mixed.png")));
+  EXPECT_NE(said.find("min k"), std::string::npos) << said;
+  EXPECT_EQ(png_header(read_file(file("mixed.png"))).width, 800u);
+  // A pentagon has no signed quality: drawn grey, and said so.
+  write_file(file("pentagon.off"), "OFF\n5 1 0\n0 0 0\n1 0 0\n1.3 1 0\n0.5 1.6 0\n-0.3 1 0\n5 0 1 2 3 4\n");
+  const std::string pentagon = ok("render " + q(file("pentagon.off")) + " " + q(file("pentagon.png")));
+  EXPECT_NE(pentagon.find("n/a"), std::string::npos) << pentagon;
+  EXPECT_TRUE(png_header(read_file(file("pentagon.png"))).signature);
+}
+
+TEST_F(Cli, SmoothPngShowsBeforeAndAfterSideBySide)
+{
+  if(!built_with(*this, "png")) GTEST_SKIP() << "built without zlib";
+  ok("generate cubic --size 12 --quiet " + q(file("grid.off")));
+  const std::string said =
+    ok("smooth --iterations 3 --png " + q(file("both.png")) + " " + q(file("grid.off")) + " " + q(file("out.off")));
+  EXPECT_NE(said.find("wrote the picture"), std::string::npos) << said;
+  const Png_header h = png_header(read_file(file("both.png")));
+  EXPECT_TRUE(h.signature);
+  EXPECT_TRUE(h.ends_with_iend);
+  EXPECT_EQ(h.width, 1200u);
+  EXPECT_EQ(h.height, 600u);
+  // The picture does not change the mesh.
+  ok("smooth --quiet --iterations 3 " + q(file("grid.off")) + " " + q(file("plain.off")));
+  EXPECT_EQ(read_file(file("out.off")), read_file(file("plain.off")));
+  // Zero passes: the two halves show the same mesh, which differs from 3 passes.
+  ok("smooth --quiet --iterations 0 --png " + q(file("none.png")) + " " + q(file("grid.off")) + " " + q(file("o0.off")));
+  EXPECT_NE(read_file(file("none.png")), read_file(file("both.png")));
+  expect_no_leftover_temporaries();
+}
+
+TEST_F(Cli, SmoothReportJsonHoldsTheRunAndTheMeasuresOfCompare)
+{
+  ok("generate cubic --size 10 --quiet " + q(file("grid.off")));
+  const std::string said = ok("smooth --iterations 4 --report " + q(file("report.json")) + " " + q(file("grid.off")) +
+                              " " + q(file("out.off")));
+  EXPECT_NE(said.find("wrote the report"), std::string::npos) << said;
+  const std::string json = read_file(file("report.json"));
+  ASSERT_FALSE(json.empty());
+  EXPECT_EQ(std::count(json.begin(), json.end(), '\n'), 1) << json;
+  std::vector<std::string> keys = {"input", "output", "method", "iterations", "passes", "moves", "free_vertices",
+                                   "projection", "projection_fallbacks"};
+  keys.insert(keys.end(), compare_keys.begin(), compare_keys.end());
+  EXPECT_EQ(top_level_keys(json), keys) << json;
+  EXPECT_NE(json.find("\"method\": \"td\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"projection\": \"none\""), std::string::npos) << json;
+  EXPECT_EQ(json_number(json, "iterations"), 4);
+  EXPECT_EQ(json_number(json, "projection_fallbacks"), 0);
+  // The passes and moves of the summary.
+  long moves = 0, passes = 0;
+  std::istringstream lines(said.substr(said.find("refused\n") + 8));
+  for(std::string line; std::getline(lines, line) && line.find("quality") == std::string::npos;)
+  {
+    const auto t = tokens_of(line);
+    if(t.size() != 3) break;
+    ++passes;
+    moves += std::stol(t[1]);
+  }
+  EXPECT_EQ(json_number(json, "passes"), passes);
+  EXPECT_EQ(json_number(json, "moves"), moves);
+  EXPECT_GT(moves, 0);
+  // The measures are those of `compare --json IN OUT`, to the digit.
+  std::string compare = ok("compare --json " + q(file("grid.off")) + " " + q(file("out.off")));
+  ASSERT_GE(compare.size(), 3u);
+  compare = compare.substr(1, compare.size() - 3); // without "{", "}\n"
+  EXPECT_NE(json.find(", " + compare + "}\n"), std::string::npos) << json << "\n" << compare;
+  const Comparison c = parse_compare_json(compare.insert(0, "{") + "}\n");
+  EXPECT_GT(c.change.at("deviation").max, 0);
+  EXPECT_NE(c.quality_original, c.quality_result);
+  expect_no_leftover_temporaries();
+}
+
+TEST_F(Cli, SmoothReportTextEndsWithTheTableOfCompare)
+{
+  write_file(file("mixed.off"), mixed_mesh_off());
+  ok("smooth --quiet --iterations 2 --report " + q(file("report.txt")) + " " + q(file("mixed.off")) + " " +
+     q(file("out.off")));
+  const std::string report = read_file(file("report.txt"));
+  const std::string compare = ok("compare " + q(file("mixed.off")) + " " + q(file("out.off")));
+  ASSERT_GT(report.size(), compare.size());
+  EXPECT_EQ(report.substr(report.size() - compare.size()), compare);
+  EXPECT_EQ(report.rfind("meshimprove smooth report\n", 0), 0u) << report;
+  EXPECT_NE(report.find("method      td, 2 of 2 passes"), std::string::npos) << report;
+  // A report whose name ends in .JSON, in any case, is JSON.
+  ok("smooth --quiet --report " + q(file("r.JSON")) + " " + q(file("mixed.off")) + " " + q(file("o2.off")));
+  EXPECT_EQ(read_file(file("r.JSON")).rfind("{\"input\": ", 0), 0u);
+}
+
+TEST_F(Cli, QuietPrintsNothingWithReportPngAndProjection)
+{
+  ok("generate cubic --size 8 --quiet " + q(file("grid.off")));
+  const std::string extra = built_with(*this, "png") ? " --png " + q(file("p.png")) : std::string();
+  const std::string project = built_with(*this, "jet") ? " --project jet" : " --project tangent";
+  const Result r = meshimprove("smooth --quiet --iterations 2" + project + extra + " --report " + q(file("r.json")) +
+                               " " + q(file("grid.off")) + " " + q(file("out.off")));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  EXPECT_TRUE(fs::exists(file("out.off")));
+  EXPECT_FALSE(read_file(file("r.json")).empty());
+  if(!extra.empty())
+  {
+    EXPECT_TRUE(png_header(read_file(file("p.png"))).signature);
+  }
+  // Without --quiet the same run talks.
+  EXPECT_NE(ok("smooth --iterations 2" + project + " " + q(file("grid.off")) + " " + q(file("o2.off"))), "");
+}
+
+TEST_F(Cli, ProgressBarOnlyOnATerminal)
+{
+  ok("generate cubic --size 16 --quiet " + q(file("grid.off")));
+  // Piped (as every run of these tests): nothing on stderr, no carriage return.
+  const Result piped = meshimprove("smooth --iterations 6 " + q(file("grid.off")) + " " + q(file("piped.off")));
+  EXPECT_EQ(piped.exit_code, 0);
+  EXPECT_EQ(piped.err, "");
+  EXPECT_EQ(piped.out.find('\r'), std::string::npos);
+
+  // On a pseudo-terminal: the bar, erased at the end; the same result.
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0);
+  ASSERT_EQ(::grantpt(master), 0);
+  ASSERT_EQ(::unlockpt(master), 0);
+  const std::string slave_name = ::ptsname(master);
+  const int slave = ::open(slave_name.c_str(), O_RDWR | O_NOCTTY); // kept open, so the master keeps the data
+  ASSERT_GE(slave, 0);
+  const auto run_on_terminal = [&](const std::string& args) {
+    const std::string command = q(MESHIMPROVE) + " " + args + " >" + q(file("stdout.txt")) + " 2>" + slave_name;
+    const int status = std::system(command.c_str());
+    EXPECT_TRUE(status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
+    std::string seen;
+    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+    char buffer[4096];
+    for(ssize_t n; (n = ::read(master, buffer, sizeof(buffer))) > 0;) seen.append(buffer, std::size_t(n));
+    return seen;
+  };
+  const std::string bar = run_on_terminal("smooth --iterations 6 " + q(file("grid.off")) + " " + q(file("tty.off")));
+  EXPECT_NE(bar.find("smooth ["), std::string::npos) << bar;
+  EXPECT_NE(bar.find("100.0%"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("pass 6/6"), std::string::npos) << bar;
+  ASSERT_GE(bar.size(), 4u);
+  EXPECT_EQ(bar.substr(bar.size() - 4), "\r\x1b[K") << "erased at the end";
+  EXPECT_EQ(read_file(file("tty.off")), read_file(file("piped.off")));
+  // The same summary on stdout, but for the name of OUT.
+  std::string summary = piped.out;
+  const auto name = summary.rfind("piped.off");
+  ASSERT_NE(name, std::string::npos) << summary;
+  summary.replace(name, 9, "tty.off");
+  EXPECT_EQ(read_file(file("stdout.txt")), summary);
+  // --quiet: nothing, even on a terminal.
+  EXPECT_EQ(run_on_terminal("smooth --quiet --iterations 6 " + q(file("grid.off")) + " " + q(file("q.off"))), "");
+  ::close(slave);
+  ::close(master);
+}
+
+TEST_F(Cli, ProjectJetStaysCloserToTheSurfaceAndReportsFallbacks)
+{
+  if(!built_with(*this, "jet")) GTEST_SKIP() << "built without Eigen";
+  ok("generate cubic --size 24 --quiet " + q(file("grid.off")));
+  const std::string base = "smooth --iterations 5 " + q(file("grid.off")) + " ";
+  ok(base + q(file("plain.off")));
+  ok(base + "--project none " + q(file("none.off")));
+  EXPECT_EQ(read_file(file("none.off")), read_file(file("plain.off")));
+  const std::string tangent = ok(base + "--project tangent " + q(file("tangent.off")));
+  EXPECT_NE(tangent.find("projection tangent: "), std::string::npos) << tangent;
+  const std::string said = ok(base + "--project jet --report " + q(file("jet.json")) + " " + q(file("jet.off")));
+  EXPECT_NE(read_file(file("jet.off")), read_file(file("plain.off")));
+  EXPECT_NE(read_file(file("tangent.off")), read_file(file("plain.off")));
+  // The fallbacks: in the summary and in the report, the same number.
+  const long fallbacks = number_before(said, " of ");
+  ASSERT_NE(said.find("projection jet: "), std::string::npos) << said;
+  EXPECT_GE(fallbacks, 0) << said;
+  const std::string json = read_file(file("jet.json"));
+  EXPECT_NE(json.find("\"projection\": \"jet\""), std::string::npos) << json;
+  EXPECT_EQ(json_number(json, "projection_fallbacks"), double(fallbacks)) << json << "\n" << said;
+  EXPECT_LE(double(fallbacks), json_number(json, "free_vertices"));
+  // What the projection is for: the vertices stay closer to z = 4x^3 + 6y^3.
+  const double plain_error = mean_cubic_height_error(read_file(file("plain.off")));
+  const double jet_error = mean_cubic_height_error(read_file(file("jet.off")));
+  EXPECT_GT(plain_error, 0);
+  EXPECT_LT(jet_error, plain_error);
+}
+
+TEST_F(Cli, ProjectLeavesAPlaneMeshAsPlainTdDoes)
+{
+  ok("generate plane --size 12 --quiet " + q(file("plane.off")));
+  ok("smooth --quiet --iterations 3 " + q(file("plane.off")) + " " + q(file("plain.off")));
+  for(const char* p : {"tangent", "jet"})
+  {
+    if(std::string(p) == "jet" && !built_with(*this, "jet")) continue;
+    ok("smooth --quiet --iterations 3 --project " + std::string(p) + " " + q(file("plane.off")) + " " + q(file("p.off")));
+    EXPECT_EQ(read_file(file("p.off")), read_file(file("plain.off"))) << p;
+  }
+}
+
+TEST_F(Cli, BadRenderReportPngAndProjectValuesGiveOneLineErrors)
+{
+  ok("generate cubic --size 4 --quiet " + q(file("grid.off")));
+  const std::string in = q(file("grid.off")), out = q(file("out.off"));
+  const std::vector<std::tuple<std::string, int, std::string>> cases = {
+    {"smooth --method bds --project jet " + in + " " + out, 1, "--method td only"},
+    {"smooth --method laplacian --project none " + in + " " + out, 1, "--method td only"},
+    {"smooth --project sideways " + in + " " + out, 1, "none, tangent or jet"},
+    {"smooth --project " + in + " " + out, 1, "expected IN and OUT"},
+    {"smooth --png " + q(file("p.jpg")) + " " + in + " " + out, 1, ".png"},
+    {"smooth --report " + out + " " + in + " " + out, 1, "--report"},
+    {"smooth --report " + in + " " + in + " " + out, 1, "--report"},
+    {"smooth --report= " + in + " " + out, 1, "needs a file name"},
+    {"smooth --report " + q(file("r.json")) + " --png " + q(file("r.json")) + " " + in + " " + out, 1, "--png"},
+    {"smooth --report " + q(file("missing/r.json")) + " " + in + " " + out, 4, "does not exist"},
+    {"smooth --png " + q(file("missing/p.png")) + " " + in + " " + out, 4, "does not exist"},
+    {"render " + in, 1, "expected IN and OUT.png"},
+    {"render " + in + " " + q(file("x.jpg")), 1, ".png"},
+    {"render " + in + " " + q(file("missing/x.png")), 4, "does not exist"},
+    {"render " + q(file("nothing.off")) + " " + q(file("x.png")), 2, "nothing.off"},
+    {"render --json " + in + " " + q(file("x.png")), 1, "unknown option '--json'"},
+  };
+  for(const auto& [args, code, word] : cases)
+  {
+    const Result r = meshimprove(args);
+    EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
+    ASSERT_EQ(r.err_lines().size(), 1u) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("meshimprove: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(word), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(r.out, "") << args;
+    // Checked before any work: nothing written.
+    EXPECT_FALSE(fs::exists(file("out.off"))) << args;
+    EXPECT_FALSE(fs::exists(file("x.png"))) << args;
+  }
+  expect_no_leftover_temporaries();
+}
+
+// Whether `meshimprove --version` lists `feature` as "yes".
+bool built_with(const Cli&, const std::string& feature)
+{
+  const std::string command = q(MESHIMPROVE) + " --version";
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  if(pipe == nullptr) return false;
+  std::string text;
+  char buffer[256];
+  for(std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) text.append(buffer, n);
+  ::pclose(pipe);
+  return text.find(feature + " yes") != std::string::npos;
 }
 
 } // namespace
