@@ -21,6 +21,17 @@ option(SMI_BUILD_TESTS "Build the test suite" ON)
 option(SMI_BUILD_EXAMPLES "Build the examples" ON)
 option(SMI_BUILD_APPS "Build the meshimprove command-line tool" ON)
 option(SMI_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(SMI_BUILD_FUZZERS "Build the libFuzzer targets (test/fuzz; needs clang)" OFF)
+if(SMI_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SMI_BUILD_FUZZERS needs clang (libFuzzer), but the C++ compiler is "
+                        "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure a fresh build folder with "
+                        "-DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
+  endif()
+  if(NOT SMI_BUILD_TESTS)
+    message(FATAL_ERROR "SMI_BUILD_FUZZERS needs SMI_BUILD_TESTS=ON (the fuzz targets live in test/fuzz)")
+  endif()
+endif()
 
 # The package: header only.
 add_library(Surface_mesh_improvement INTERFACE)

@@ -15,6 +15,7 @@ SMI_REQUIRED_PACKAGES=(
   libcgal-dev libeigen3-dev libtbb-dev libboost-dev libgmp-dev libmpfr-dev
   libgtest-dev libbenchmark-dev
   libcgal-demo   # /usr/share/doc/libcgal-demo/data.tar.gz: optional real test meshes
+  clang libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer and the sanitizers' runtime for clang
 )
 
 smi_package_installed() {

@@ -4,11 +4,14 @@
 # and the install / find_package test; the benchmark driver is built too
 # (compile check only).
 #
-#   scripts/test.sh [--sanitize] [--no-deps] [-- EXTRA_CMAKE_ARGS...]
+#   scripts/test.sh [--sanitize] [--no-benchmarks] [--no-install-test] [--no-deps]
+#                   [-- EXTRA_CMAKE_ARGS...]
 #
-#   --sanitize   build with -fsanitize=address,undefined (any finding fails the
-#                run) in the build folder build-sanitize
-#   --no-deps    do not check or install Debian packages
+#   --sanitize          build with -fsanitize=address,undefined (any finding
+#                       fails the run) in the build folder build-sanitize
+#   --no-benchmarks     do not build the benchmark drivers
+#   --no-install-test   skip the install / find_package test (ctest label install)
+#   --no-deps           do not check or install Debian packages
 #
 # Environment: BUILD_DIR (build folder, default build, or build-sanitize with
 # --sanitize; relative paths are taken from the repository root), JOBS
@@ -19,10 +22,14 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
 sanitize=0
+benchmarks=ON
+ctest_args=()
 extra_cmake_args=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --sanitize) sanitize=1 ;;
+    --no-benchmarks) benchmarks=OFF ;;
+    --no-install-test) ctest_args=(-LE install) ;;
     --no-deps) export SMI_SKIP_DEPS=1 ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"; exit 0 ;;
     --) shift; extra_cmake_args=("$@"); break ;;
@@ -37,12 +44,12 @@ source "$ROOT/scripts/install-deps.sh"
 smi_install_deps
 
 JOBS="${JOBS:-2}"
-cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSMI_BUILD_BENCHMARKS=ON)
+cmake_args=(-DCMAKE_BUILD_TYPE=Release "-DSMI_BUILD_BENCHMARKS=$benchmarks")
 if [[ $sanitize -eq 1 ]]; then
   BUILD_DIR="${BUILD_DIR:-build-sanitize}"
   san_flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
   # -O1 keeps the suite fast enough while leaving the stack traces readable.
-  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMI_BUILD_BENCHMARKS=ON
+  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DSMI_BUILD_BENCHMARKS=$benchmarks"
               "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
               "-DCMAKE_CXX_FLAGS=$san_flags"
               "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
@@ -57,5 +64,5 @@ cmake -S "$ROOT" -B "$BUILD_DIR" "${cmake_args[@]}" "${extra_cmake_args[@]}"
 echo "== build (-j$JOBS)"
 cmake --build "$BUILD_DIR" --parallel "$JOBS"
 echo "== test"
-(cd "$BUILD_DIR" && ctest --output-on-failure --no-tests=error -j "$JOBS")
+(cd "$BUILD_DIR" && ctest --output-on-failure --no-tests=error -j "$JOBS" "${ctest_args[@]}")
 echo "== scripts/test.sh: all tests passed in $((SECONDS - start)) s (build folder $BUILD_DIR)"

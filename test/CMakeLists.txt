@@ -24,7 +24,8 @@ add_executable(smi_tests
   test_measures.cpp
   test_parallel_and_compact.cpp
   test_engine_options.cpp
-  test_projection.cpp)
+  test_projection.cpp
+  test_properties.cpp)
 target_link_libraries(smi_tests PRIVATE CGAL::Surface_mesh_improvement GTest::gtest_main)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(smi_tests PRIVATE CGAL::TBB_support)
@@ -41,6 +42,9 @@ gtest_discover_tests(smi_tests DISCOVERY_TIMEOUT 60)
 # Tests of the command-line tool and of the installed package, each in its own folder.
 if(SMI_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
+endif()
+if(SMI_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
   add_subdirectory(install)

@@ -13,13 +13,17 @@
 #include "cli_args.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/OFF/File_header_OFF.h>
+#include <CGAL/IO/OFF/File_header_extended_OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -162,7 +166,8 @@ inline std::vector<std::string> content_lines(std::istream& in)
   {
     const std::size_t hash = line.find('#');
     if(hash != std::string::npos) line.erase(hash);
-    if(line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+    // The whitespace of `>>`, so that every kept line has a token.
+    if(line.find_first_not_of(" \t\r\v\f\n") != std::string::npos) lines.push_back(line);
   }
   return lines;
 }
@@ -213,7 +218,7 @@ inline std::string diagnose_off(std::istream& in)
       return "the header announces " + std::to_string(nf) + " faces, the file has " + std::to_string(f);
     const std::vector<std::string> t = tokens_of(lines[next]);
     const unsigned long long n = std::strtoull(t[0].c_str(), &end, 10);
-    if(*end != '\0' || t[0][0] == '-' || t.size() < n + 1)
+    if(*end != '\0' || t[0][0] == '-' || n >= t.size())
       return "polygon " + std::to_string(f) + ": bad vertex count or missing vertex indices";
     for(std::size_t k = 1; k <= n; ++k)
     {
@@ -313,10 +318,9 @@ inline std::string diagnose_ply(std::istream& in)
 // OFF reader, for one, gives no reason at all. A light second look at the
 // text for the usual culprits (a coordinate that is not a finite number, a
 // vertex index out of range, a truncated file); empty when it finds nothing.
-inline std::string diagnose_unreadable(const std::string& path, Format format)
+inline std::string diagnose_unreadable(const std::string& bytes, Format format)
 {
-  std::ifstream in(path, std::ios::binary);
-  if(!in) return std::string();
+  std::istringstream in(bytes, std::ios::in | std::ios::binary);
   try
   {
     switch(format)
@@ -333,23 +337,208 @@ inline std::string diagnose_unreadable(const std::string& path, Format format)
   return std::string();
 }
 
+
+inline std::int64_t big_endian_int32_at(const std::string& bytes, std::size_t at)
+{
+  const auto byte = [&](std::size_t k) { return std::uint32_t(static_cast<unsigned char>(bytes[at + k])); };
+  return std::int64_t(std::int32_t(byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3)));
+}
+
+// The largest vertex, face or edge count of an OFF header the tool reads
+// (a file with that many vertices is over 1.5 GB): CGAL's header parser
+// doubles and adds the counts in `int`, which overflows (undefined behaviour)
+// for counts not far above it, and for negative ones.
+constexpr long long max_off_count = 1LL << 28;
+
+// Checks the counts of an OFF header before CGAL's parser sees them; empty
+// when they are in [0, max_off_count] or when the header is not one CGAL
+// would take (it then fails by itself, without arithmetic on the counts).
+inline std::string off_header_count_problem(const std::string& bytes)
+{
+  std::istringstream in(bytes, std::ios::in | std::ios::binary);
+  const auto next_token = [&]() {
+    std::string t;
+    while(in >> t && t[0] == '#') std::getline(in, t);
+    return in ? t : std::string();
+  };
+  const auto check = [](long long n, const char* what) {
+    return n < 0 || n > max_off_count ? "the header announces " + std::to_string(n) + " " + what +
+                                          ", out of the range this tool reads (0 to " + std::to_string(max_off_count) + ")"
+                                      : std::string();
+  };
+  const char* what[] = {"vertices", "faces", "edges"};
+  std::string t = next_token();
+  if(t.empty()) return std::string();
+  std::size_t counts = 3;
+  if(!std::isdigit(static_cast<unsigned char>(t[0])))
+  {
+    if(t.find("SKEL") != std::string::npos) counts = 2;
+    const bool dimension = t.find('n') != std::string::npos;
+    if(dimension) ++counts;
+    t = next_token();
+    // CGAL takes the alphanumeric characters after the keyword as a word.
+    if(t.rfind("BINARY", 0) == 0 && (t.size() == 6 || !std::isalnum(static_cast<unsigned char>(t[6]))))
+    {
+      // The counts follow the header line as big-endian 32-bit integers.
+      const std::streamoff after = in.tellg();
+      if(after < 0) return std::string();
+      const std::size_t line_end = bytes.find('\n', std::size_t(after) - (t.size() - 6));
+      if(line_end == std::string::npos) return std::string();
+      for(std::size_t k = 0; k < counts; ++k)
+      {
+        const std::size_t at = line_end + 1 + 4 * k;
+        if(at + 4 > bytes.size()) return std::string();
+        const std::string problem = check(big_endian_int32_at(bytes, at), k < std::size_t(dimension) ? "dimensions" : what[k - dimension]);
+        if(!problem.empty()) return problem;
+      }
+      return std::string();
+    }
+    for(std::size_t k = 0; k < counts; ++k, t = next_token())
+    {
+      char* end = nullptr;
+      errno = 0;
+      const long long n = std::strtoll(t.c_str(), &end, 10);
+      if(t.empty() || *end != '\0') return std::string();
+      const std::string problem = check(errno == ERANGE ? -1 : n, k < std::size_t(dimension) ? "dimensions" : what[k - dimension]);
+      if(!problem.empty()) return problem;
+    }
+    return std::string();
+  }
+  for(std::size_t k = 0; k < counts; ++k, t = next_token())
+  {
+    char* end = nullptr;
+    errno = 0;
+    const long long n = std::strtoll(t.c_str(), &end, 10);
+    if(t.empty() || *end != '\0') return std::string();
+    const std::string problem = check(errno == ERANGE ? -1 : n, what[k]);
+    if(!problem.empty()) return problem;
+  }
+  return std::string();
+}
+
+// Checked before CGAL's OFF reader runs, which sizes its arrays by the counts
+// of the file before reading what they count: a 20-byte file announcing a
+// billion vertices, or a face line starting with 1e12, would make it allocate
+// (and clear) gigabytes, and a face size too large for a std::size_t is
+// undefined behaviour in its conversion. The header is parsed by CGAL's own
+// File_header_OFF, the rest walked the way CGAL's scanner walks it (ASCII: one
+// line per vertex and per face, after skipping blank and comment lines; binary:
+// big-endian 32-bit floats and integers). Empty when nothing is wrong, or when
+// the header does not parse (CGAL then fails and says so).
+inline std::string off_size_problem(const std::string& bytes)
+{
+  const std::string header_problem = off_header_count_problem(bytes);
+  if(!header_problem.empty()) return header_problem;
+  std::istringstream in(bytes, std::ios::in | std::ios::binary);
+  CGAL::File_header_OFF header(false);
+  in >> header;
+  if(!in) return std::string();
+  const std::size_t nv = header.size_of_vertices(), nf = header.size_of_facets();
+  const std::streamoff start = in.tellg();
+  if(start < 0) return std::string();
+  const std::size_t at0 = std::size_t(start), left = bytes.size() - std::min(bytes.size(), at0);
+  const auto too_many = [&](std::size_t n, const char* what, std::size_t bytes_each) {
+    return "the header announces " + std::to_string(n) + " " + what + ", more than the " + std::to_string(left) +
+           " bytes after it can hold (" + std::to_string(bytes_each) + " at least per " +
+           (what[0] == 'v' ? "vertex" : "face") + ")";
+  };
+  if(header.binary())
+  {
+    if(header.has_colors() || header.has_normals() || header.has_textures() || header.is_homogeneous() ||
+       header.n_dimensional() || header.skel())
+      return "binary OFF is supported only without colours, normals, textures, homogeneous or n-dimensional "
+             "coordinates";
+    if(nv > left / 12) return too_many(nv, "vertices", 12);
+    std::size_t at = at0 + 12 * nv;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      if(bytes.size() - at < 4)
+        return "the header announces " + std::to_string(nf) + " faces, the file ends after " + std::to_string(f);
+      const std::int64_t n = big_endian_int32_at(bytes, at);
+      at += 4;
+      if(n < 0 || std::uint64_t(n) > (bytes.size() - at) / 4)
+        return "polygon " + std::to_string(f) + ": bad vertex count " + std::to_string(n) +
+               " (the file ends before its indices)";
+      at += 4 * std::size_t(n);
+    }
+    return std::string();
+  }
+  if(header.n_dimensional()) return std::string(); // CGAL reads those as 3D points anyway
+  // "0 0 0" and a line end; "0" and a line end (the smallest face line).
+  if(nv > (left + 1) / 6) return too_many(nv, "vertices", 6);
+  if(nf > (left + 1) / 2) return too_many(nf, "faces", 2);
+  std::string line;
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    in >> CGAL::skip_comment_OFF;
+    if(!std::getline(in, line)) return std::string(); // truncated: CGAL fails, diagnose_off says why
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    in >> CGAL::skip_comment_OFF;
+    if(!std::getline(in, line)) return std::string();
+    const std::size_t hash = line.find('#');
+    if(hash != std::string::npos) line.erase(hash);
+    std::istringstream numbers(line);
+    std::vector<double> entries;
+    for(double d; numbers >> d;) entries.push_back(d);
+    if(entries.empty()) continue; // CGAL refuses it
+    // Beyond its corners, a face line may carry a colour.
+    const auto whole_in = [](double d, double end) { return d >= 0 && d < end && d == std::floor(d); };
+    if(!whole_in(entries[0], double(entries.size())))
+      return "polygon " + std::to_string(f) + ": bad vertex count " + in_quotes(tokens_of(line)[0]) + " (its line has " +
+             std::to_string(entries.size() - 1) + " more numbers)";
+    // CGAL converts each index to std::size_t, undefined for a negative or huge one.
+    for(std::size_t k = 1; k <= std::size_t(entries[0]); ++k)
+      if(!whole_in(entries[k], double(nv)))
+        return "polygon " + std::to_string(f) + ": " + in_quotes(tokens_of(line)[k]) +
+               " is not the index of one of the " + std::to_string(nv) + " vertices";
+  }
+  return std::string();
+}
+
+// CGAL's stream reader for `format`, with the stream modes its file-name
+// readers (read_polygon_soup) set.
+inline bool read_soup_with_cgal(const std::string& bytes, Format format, Polygon_soup& soup)
+{
+  const auto np = CGAL::parameters::verbose(true);
+  std::istringstream in(bytes, std::ios::in | std::ios::binary);
+  switch(format)
+  {
+    case Format::off: return CGAL::IO::read_OFF(in, soup.points, soup.polygons, np);
+    case Format::obj: CGAL::IO::set_mode(in, CGAL::IO::ASCII); return CGAL::IO::read_OBJ(in, soup.points, soup.polygons, np);
+    case Format::ply: CGAL::IO::set_mode(in, CGAL::IO::BINARY); return CGAL::IO::read_PLY(in, soup.points, soup.polygons, np);
+    case Format::stl:
+    {
+      // Binary first, then ASCII, as CGAL's read_STL(file name) does.
+      CGAL::IO::set_mode(in, CGAL::IO::BINARY);
+      if(CGAL::IO::read_STL(in, soup.points, soup.polygons, np)) return true;
+      soup.points.clear();
+      soup.polygons.clear();
+      std::istringstream text(bytes);
+      CGAL::IO::set_mode(text, CGAL::IO::ASCII);
+      return CGAL::IO::read_STL(text, soup.points, soup.polygons, CGAL::parameters::verbose(true).use_binary_mode(false));
+    }
+  }
+  return false;
+}
+
 } // namespace detail
 
-// Reads `path` and checks that it describes a polygon mesh the tool can work
-// on. Throws Cli_error(exit_bad_input) saying what is wrong.
-inline Polygon_soup read_polygon_soup_checked(const std::string& path)
+// Parses `bytes`, the whole content of the file `name` in `format`, and checks
+// that it describes a polygon mesh the tool can work on. Throws
+// Cli_error(exit_bad_input) saying what is wrong, prefixed with `name`.
+// read_polygon_soup_checked() reads files through it; the fuzzer
+// (test/fuzz/fuzz_read_smooth.cpp) calls it directly.
+inline Polygon_soup read_polygon_soup_from_bytes(const std::string& bytes, Format format, const std::string& name)
 {
-  const Format format = require_format(path, std::string());
-  const auto fail = [&](const std::string& why) { return Cli_error(exit_bad_input, in_quotes(path) + ": " + why); };
-
-  std::error_code ec;
-  if(!fs::exists(path, ec)) throw fail("no such file");
-  if(fs::is_directory(path, ec)) throw fail("is a directory, not a mesh file");
+  const auto fail = [&](const std::string& why) { return Cli_error(exit_bad_input, in_quotes(name) + ": " + why); };
+  if(bytes.empty()) throw fail("the file is empty");
+  if(format == Format::off)
   {
-    std::ifstream probe(path, std::ios::binary);
-    if(!probe) throw fail("cannot open for reading");
+    const std::string problem = detail::off_size_problem(bytes);
+    if(!problem.empty()) throw fail(problem);
   }
-  if(fs::file_size(path, ec) == 0 && !ec) throw fail("the file is empty");
 
   Polygon_soup soup;
   bool ok = false;
@@ -359,7 +548,7 @@ inline Polygon_soup read_polygon_soup_checked(const std::string& path)
     try
     {
       // Verbose, so that CGAL says why it fails; the capture keeps that off the terminal.
-      ok = CGAL::IO::read_polygon_soup(path, soup.points, soup.polygons, CGAL::parameters::verbose(true));
+      ok = detail::read_soup_with_cgal(bytes, format, soup);
     }
     catch(const std::exception& e)
     {
@@ -370,7 +559,7 @@ inline Polygon_soup read_polygon_soup_checked(const std::string& path)
   }
   if(!ok)
   {
-    const std::string diagnosis = detail::diagnose_unreadable(path, format);
+    const std::string diagnosis = detail::diagnose_unreadable(bytes, format);
     if(!diagnosis.empty()) throw fail(diagnosis);
     throw fail(std::string("cannot read the file as ") + format_name(format) + (reader_message.empty() ? "" : ": " + reader_message));
   }
@@ -403,6 +592,27 @@ inline Polygon_soup read_polygon_soup_checked(const std::string& path)
     throw fail("not a valid polygon mesh: an edge is shared by more than two faces or by two faces of "
                "opposite orientation, or a vertex is non-manifold");
   return soup;
+}
+
+// Reads `path` and checks that it describes a polygon mesh the tool can work
+// on. Throws Cli_error(exit_bad_input) saying what is wrong.
+inline Polygon_soup read_polygon_soup_checked(const std::string& path)
+{
+  const Format format = require_format(path, std::string());
+  const auto fail = [&](const std::string& why) { return Cli_error(exit_bad_input, in_quotes(path) + ": " + why); };
+
+  std::error_code ec;
+  if(!fs::exists(path, ec)) throw fail("no such file");
+  if(fs::is_directory(path, ec)) throw fail("is a directory, not a mesh file");
+  // A FIFO or a device would block the open or never end: only files are read.
+  if(!fs::is_regular_file(path, ec)) throw fail("not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw fail("cannot open for reading");
+  std::ostringstream content;
+  content << in.rdbuf();
+  // rdbuf() of an empty file sets failbit on `content`: the size tells.
+  if(in.bad()) throw fail("read error");
+  return read_polygon_soup_from_bytes(content.str(), format, path);
 }
 
 // The soup as a Surface_mesh whose vertex i is point i, isolated points
