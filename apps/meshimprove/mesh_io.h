@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -355,62 +356,55 @@ constexpr long long max_off_count = 1LL << 28;
 // would take (it then fails by itself, without arithmetic on the counts).
 inline std::string off_header_count_problem(const std::string& bytes)
 {
+  // The steps of CGAL's operator>>(std::istream&, File_header_OFF&), with the
+  // counts read as long long instead of int.
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
-  const auto next_token = [&]() {
-    std::string t;
-    while(in >> t && t[0] == '#') std::getline(in, t);
-    return in ? t : std::string();
-  };
-  const auto check = [](long long n, const char* what) {
+  const auto check = [](long long n, const std::string& what) {
     return n < 0 || n > max_off_count ? "the header announces " + std::to_string(n) + " " + what +
                                           ", out of the range this tool reads (0 to " + std::to_string(max_off_count) + ")"
                                       : std::string();
   };
-  const char* what[] = {"vertices", "faces", "edges"};
-  std::string t = next_token();
-  if(t.empty()) return std::string();
-  std::size_t counts = 3;
-  if(!std::isdigit(static_cast<unsigned char>(t[0])))
+  char c = 0;
+  while((in >> c) && c == '#')
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  if(!in) return std::string();
+  std::string keyword(1, c);
+  while(keyword.size() < 41 && in.get(c) && std::isalnum(static_cast<unsigned char>(c))) keyword += c;
+  if(keyword.size() < 2 || std::isdigit(static_cast<unsigned char>(keyword[1])) ||
+     (std::isdigit(static_cast<unsigned char>(keyword[0])) && keyword[0] != '4'))
+    return std::string();
+  const bool skel = keyword.size() >= 4 && keyword.compare(keyword.size() - 4, 4, "SKEL") == 0;
+  const bool dimensional = keyword.find('n') != std::string::npos;
+  in >> CGAL::skip_comment_OFF >> c;
+  if(!in) return std::string();
+  std::vector<std::string> names;
+  if(dimensional) names.push_back("dimensions");
+  names.push_back("vertices");
+  names.push_back("faces");
+  if(!skel) names.push_back("edges");
+  if(std::isdigit(static_cast<unsigned char>(c)))
   {
-    if(t.find("SKEL") != std::string::npos) counts = 2;
-    const bool dimension = t.find('n') != std::string::npos;
-    if(dimension) ++counts;
-    t = next_token();
-    // CGAL takes the alphanumeric characters after the keyword as a word.
-    if(t.rfind("BINARY", 0) == 0 && (t.size() == 6 || !std::isalnum(static_cast<unsigned char>(t[6]))))
+    in.putback(c);
+    for(const std::string& name : names)
     {
-      // The counts follow the header line as big-endian 32-bit integers.
-      const std::streamoff after = in.tellg();
-      if(after < 0) return std::string();
-      const std::size_t line_end = bytes.find('\n', std::size_t(after) - (t.size() - 6));
-      if(line_end == std::string::npos) return std::string();
-      for(std::size_t k = 0; k < counts; ++k)
-      {
-        const std::size_t at = line_end + 1 + 4 * k;
-        if(at + 4 > bytes.size()) return std::string();
-        const std::string problem = check(big_endian_int32_at(bytes, at), k < std::size_t(dimension) ? "dimensions" : what[k - dimension]);
-        if(!problem.empty()) return problem;
-      }
-      return std::string();
-    }
-    for(std::size_t k = 0; k < counts; ++k, t = next_token())
-    {
-      char* end = nullptr;
-      errno = 0;
-      const long long n = std::strtoll(t.c_str(), &end, 10);
-      if(t.empty() || *end != '\0') return std::string();
-      const std::string problem = check(errno == ERANGE ? -1 : n, k < std::size_t(dimension) ? "dimensions" : what[k - dimension]);
+      long long n = 0;
+      if(!(in >> n)) return std::string(); // CGAL's int read fails too, before any arithmetic
+      const std::string problem = check(n, name);
       if(!problem.empty()) return problem;
     }
     return std::string();
   }
-  for(std::size_t k = 0; k < counts; ++k, t = next_token())
+  std::string word(1, c);
+  while(word.size() < 41 && in.get(c) && std::isalnum(static_cast<unsigned char>(c))) word += c;
+  if(word != "BINARY") return std::string();
+  if(c != '\n') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  const std::streamoff at0 = in.tellg();
+  if(at0 < 0) return std::string();
+  for(std::size_t k = 0; k < names.size(); ++k)
   {
-    char* end = nullptr;
-    errno = 0;
-    const long long n = std::strtoll(t.c_str(), &end, 10);
-    if(t.empty() || *end != '\0') return std::string();
-    const std::string problem = check(errno == ERANGE ? -1 : n, what[k]);
+    const std::size_t at = std::size_t(at0) + 4 * k;
+    if(at + 4 > bytes.size()) return std::string();
+    const std::string problem = check(big_endian_int32_at(bytes, at), names[k]);
     if(!problem.empty()) return problem;
   }
   return std::string();
