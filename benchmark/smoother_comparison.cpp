@@ -94,9 +94,14 @@ int main(int argc, char** argv)
               << std::setprecision(1) << peak_resident_mib() << " MiB" << std::endl;
   };
 
+  SMI::Improvement_report td_report;
   run("TD, quality check, 1 thread", [&](Mesh& m) {
-    SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
+    td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
   });
+  std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
+  for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
+    std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
+  std::cout << std::endl;
 #ifdef CGAL_LINKED_WITH_TBB
   run("TD, quality check, 2 threads", [&](Mesh& m) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);

@@ -90,28 +90,47 @@ public:
     curve_.push_back({curve_a, curve_b});
     const std::uint32_t self = std::uint32_t(get(vim_, v));
     const std::size_t first = ring_.values.size();
+    bool local = true;
     for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_))
     {
       if(is_border(h, pmesh_)) continue;
-      star_.values.push_back(std::uint32_t(get(fim_, face(h, pmesh_))));
-      for(halfedge_descriptor g : halfedges_around_face(h, pmesh_))
+      const std::uint32_t f = std::uint32_t(get(fim_, face(h, pmesh_)));
+      star_.values.push_back(f);
+      // The face's corners as places in the patch (0: v itself, 1 + k: ring[k]),
+      // in the order of corners_of(f).
+      Local_corners lc;
+      lc.fill(no_local_corner);
+      const Index_span c = corners_of(f);
+      local = local && c.size() <= lc.size();
+      // Around the face from v, so that the ring is in link order.
+      const std::size_t from = std::size_t(std::find(c.begin(), c.end(), self) - c.begin()) % c.size();
+      for(std::size_t t = 0; t < c.size(); ++t)
       {
-        const std::uint32_t w = std::uint32_t(get(vim_, target(g, pmesh_)));
-        if(w == self) continue;
-        // g points to w; w is an edge neighbour when g starts at v or next(g) ends at v.
-        const bool edge = source(g, pmesh_) == v || target(next(g, pmesh_), pmesh_) == v;
-        const auto known = std::find(ring_.values.begin() + first, ring_.values.end(), w);
-        if(known == ring_.values.end())
+        const std::size_t i = (from + t) % c.size();
+        const std::uint32_t w = c[i];
+        std::size_t place = 0;
+        if(w != self)
         {
-          ring_.values.push_back(w);
-          joined_by_edge_.push_back(edge);
+          // w is an edge neighbour when it comes just before or after v around f.
+          const bool edge = c[(i + 1) % c.size()] == self || c[(i + c.size() - 1) % c.size()] == self;
+          const auto known = std::find(ring_.values.begin() + first, ring_.values.end(), w);
+          place = std::size_t(known - ring_.values.begin()) - first + 1;
+          if(known == ring_.values.end())
+          {
+            ring_.values.push_back(w);
+            joined_by_edge_.push_back(edge);
+          }
+          else if(edge) // a diagonal of one quad can be an edge of another face
+            joined_by_edge_[std::size_t(known - ring_.values.begin())] = 1;
         }
-        else if(edge) // a diagonal of one quad can be an edge of another face
-          joined_by_edge_[std::size_t(known - ring_.values.begin())] = 1;
+        if(place >= no_local_corner) local = false;
+        if(i < lc.size() && local) lc[i] = std::uint8_t(place);
       }
+      star_corner_.push_back(lc);
     }
     ring_.close_row();
     star_.close_row();
+    has_local_star_.push_back(local);
     free_vertex_.push_back(v);
     free_index_.push_back(self);
     if(slot_of_index_.empty()) slot_of_index_.assign(position_.size(), no_slot);
@@ -119,7 +138,27 @@ public:
     return free_vertex_.size() - 1;
   }
 
+  // Room for about `free_vertices` free vertices with `ring_entries` ring (and star) entries in all.
+  void reserve(std::size_t free_vertices, std::size_t ring_entries)
+  {
+    ring_.start.reserve(free_vertices + 1);
+    star_.start.reserve(free_vertices + 1);
+    ring_.values.reserve(ring_entries);
+    star_.values.reserve(ring_entries);
+    joined_by_edge_.reserve(ring_entries);
+    star_corner_.reserve(ring_entries);
+    free_vertex_.reserve(free_vertices);
+    free_index_.reserve(free_vertices);
+    curve_.reserve(free_vertices);
+    has_local_star_.reserve(free_vertices);
+  }
+
   static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
+
+  // A star face's corners as places in its vertex's patch (see patch_point());
+  // `no_local_corner` pads a triangle's fourth corner.
+  using Local_corners = std::array<std::uint8_t, 4>;
+  static constexpr std::uint8_t no_local_corner = 0xFF;
 
   // The slot of a free vertex, `no_slot` for the others.
   std::uint32_t slot_of(vertex_descriptor v) const
@@ -146,6 +185,39 @@ public:
   const Vec3& point(std::uint32_t i) const { return position_[i]; }
   void set_point(std::uint32_t i, const Vec3& p) { position_[i] = p; }
 
+  // The patch of a free vertex: place 0 is the vertex, place 1 + k is ring(slot)[k].
+  // Its star faces' corners are stored as places, so that the quality check of a
+  // visit reads no face records: the hot loop of every quality-checked smoother.
+  const Vec3& patch_point(std::size_t slot, std::size_t place) const
+  {
+    return position_[place == 0 ? free_index_[slot] : ring_.values[ring_.start[slot] + place - 1]];
+  }
+  // The star faces' corners of `slot` as places, or null when they do not fit (see Local_corners).
+  const Local_corners* star_places(std::size_t slot) const
+  {
+    return has_local_star_[slot] ? star_corner_.data() + star_.start[slot] : nullptr;
+  }
+  // Signed quality along `n` of the `j`-th star face of `slot`, at the current positions.
+  double star_face_quality(std::size_t slot, std::size_t j, const Vec3& n) const
+  {
+    if(!has_local_star_[slot]) return signed_quality_of(star_.values[star_.start[slot] + j], n);
+    const Local_corners& lc = star_corner_[star_.start[slot] + j];
+    const Vec3 &a = patch_point(slot, lc[0]), &b = patch_point(slot, lc[1]), &c = patch_point(slot, lc[2]);
+    if(lc[3] == no_local_corner) return triangle_signed_quality(a, b, c, n);
+    return quad_signed_quality(a, b, c, patch_point(slot, lc[3]), n);
+  }
+
+  // Vector area (twice the area times the unit normal, for a planar face) of face `f` by index.
+  Vec3 vector_area_of(std::uint32_t f) const
+  {
+    const Index_span c = corners_of(f);
+    Vec3 n;
+    for(std::size_t i = 0; i < c.size(); ++i) n += cross(position_[c[i]], position_[c[(i + 1) % c.size()]]);
+    return n;
+  }
+  std::size_t number_of_vertex_indices() const { return position_.size(); }
+  std::size_t number_of_face_indices() const { return corner_start_.size() - 1; }
+
   // Signed quality of face `f` (by index) along the unit vector `n`.
   double signed_quality_of(std::uint32_t f, const Vec3& n) const
   {
@@ -164,13 +236,7 @@ public:
     out.clear();
     for(std::uint32_t i : corners_of(std::uint32_t(get(fim_, f)))) out.push_back(position_[i]);
   }
-  Vec3 vector_area(face_descriptor f) const
-  {
-    const Index_span c = corners_of(std::uint32_t(get(fim_, f)));
-    Vec3 n;
-    for(std::size_t i = 0; i < c.size(); ++i) n += cross(position_[c[i]], position_[c[(i + 1) % c.size()]]);
-    return n;
-  }
+  Vec3 vector_area(face_descriptor f) const { return vector_area_of(std::uint32_t(get(fim_, f))); }
 
 private:
   const PolygonMesh& pmesh_;
@@ -181,6 +247,8 @@ private:
   std::vector<std::uint32_t> corner_start_, corner_;
   Index_rows ring_, star_;
   std::vector<std::uint8_t> joined_by_edge_;
+  std::vector<Local_corners> star_corner_; // per star entry
+  std::vector<std::uint8_t> has_local_star_; // per slot: false when a star face or the ring is too large for places
   std::vector<vertex_descriptor> free_vertex_;
   std::vector<std::uint32_t> free_index_;
   std::vector<std::uint32_t> slot_of_index_;

@@ -25,7 +25,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -122,7 +124,10 @@ std::vector<std::vector<std::uint32_t>> colour_classes(const Compact& cm)
 //
 // A position rule is a callable, safe to call concurrently,
 //   bool rule(vertex_descriptor v, const Compact_mesh<...>& mesh, Vec3& candidate)
-// returning false when it has no candidate for `v`.
+// returning false when it has no candidate for `v`. Its answer may depend on the
+// working positions of `v` and of its ring only (and on data fixed for the call):
+// the engine relies on that to skip a vertex whose last visit moved nothing and
+// whose ring has not moved since, as the visit would decide the same again.
 //
 // With the quality check on, a candidate is kept only when the minimum signed
 // quality of the faces around the vertex strictly rises and no face of the star
@@ -147,6 +152,13 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   Improvement_report report;
   Compact cm(pmesh, vpm, vim, fim);
+  {
+    // Room for the free vertices' records at the mesh's mean number of halfedges per vertex.
+    const std::size_t listed = std::size_t(std::distance(std::begin(vertex_range), std::end(vertex_range)));
+    const std::size_t mesh_vertices = (std::max)(std::size_t(num_vertices(pmesh)), std::size_t(1));
+    const std::size_t expected = (std::min)(listed, mesh_vertices);
+    cm.reserve(expected, expected * (std::size_t(num_halfedges(pmesh)) / mesh_vertices + 1));
+  }
   for(vertex_descriptor v : vertex_range)
   {
     if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
@@ -191,7 +203,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           throw std::invalid_argument("Surface_mesh_improvement: face " + std::to_string(f) + " has " +
                                       std::to_string(cm.corners_of(f).size()) +
                                       " sides; only triangles and quadrilaterals have a signed quality");
-    reference = compute_reference_normals(pmesh, vpm, fim).normal_of_face;
+    reference = compute_reference_normals_of_copy(pmesh, cm, fim).normal_of_face;
   }
 
   // Hard bounds, from a frozen copy of the input.
@@ -260,37 +272,72 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   const std::vector<std::vector<std::uint32_t>> classes = colour_classes(cm);
   std::vector<char> moved_ever(n_free, 0);
+
+  // Settled vertices. A visit reads only the vertex's patch (its position, its
+  // ring's, and the cached qualities of its star, which follow from them), so a
+  // vertex whose last visit moved nothing is visited again only once a ring
+  // vertex has moved since: skipping it changes nothing, not even the counts.
+  // Time is counted in colour-class sweeps; a vertex and its ring are never in
+  // one class, so a ring vertex's stamp is never written while it is read.
+  // The normal bound reads two rings out: with it, every vertex is visited.
+  const bool may_skip = !bound_normals;
+  std::vector<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0, 0);
+  struct Settled
+  {
+    std::uint32_t since = 0;  // the sweep of the visit that moved nothing; 0 when not settled
+    std::int8_t outcome = 0;  // what that visit returned (0 or -1)
+    std::uint32_t bounded = 0; // and how many tries the bounds refused in it
+  };
+  std::vector<Settled> settled(may_skip ? n_free : 0);
+  std::uint32_t sweep = 0; // the current colour-class sweep, from 1
+  auto ring_moved_since = [&](std::uint32_t slot, std::uint32_t since) {
+    for(std::uint32_t w : cm.ring(slot))
+      if(moved_at[w] > since) return true;
+    return false;
+  };
   // The normal bound reads the stars of the neighbours, two rings out: beyond
   // what a colour class keeps apart, so it runs sequentially.
   const bool parallel = settings.parallel && !bound_normals;
 
   // The quality check of one candidate, the vertex already placed there.
   // `after` receives the new qualities of the star faces when it passes.
-  auto passes_quality_check = [&](const Index_span& star, Move_decision& decision,
-                                  boost::container::small_vector<double, 16>& after) {
-    after.clear();
+  // `patch` holds the positions of the vertex's patch (see Compact_mesh::patch_point)
+  // with the candidate at place 0, or is null to read them from the working copy.
+  auto passes_quality_check = [&](std::uint32_t slot, const Index_span& star, const Vec3* patch,
+                                  Move_decision& decision, double* after) {
     decision.new_min_quality = HUGE_VAL;
     double old_sum = 0, new_sum = 0;
-    const double floor = settings.acceptance == Acceptance::STRICT
-                           ? decision.old_min_quality
-                           : (std::min)(decision.old_min_quality, relaxed_quality_floor);
-    for(std::uint32_t f : star)
+    const bool strict = settings.acceptance == Acceptance::STRICT;
+    const double floor = strict ? decision.old_min_quality : (std::min)(decision.old_min_quality, relaxed_quality_floor);
+    const typename Compact::Local_corners* places = patch ? cm.star_places(slot) : nullptr;
+    for(std::size_t j = 0; j < star.size(); ++j)
     {
-      const double q = cm.signed_quality_of(f, reference[f]);
-      after.push_back(q);
-      old_sum += quality[f];
+      const std::uint32_t f = star[j];
+      double q;
+      if(places)
+      {
+        const typename Compact::Local_corners& c = places[j];
+        q = c[3] == Compact::no_local_corner
+              ? triangle_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], reference[f])
+              : quad_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], patch[c[3]], reference[f]);
+      }
+      else
+        q = cm.star_face_quality(slot, j, reference[f]);
+      after[j] = q;
+      const double old_q = quality[f];
+      old_sum += old_q;
       new_sum += q;
       decision.new_min_quality = (std::min)(decision.new_min_quality, q);
       // The first face that fails settles it.
-      if(quality[f] > 0 && !(q > 0)) return false; // a positive face never becomes non-positive
-      if(settings.acceptance == Acceptance::STRICT ? !(q > floor) : !(q >= floor)) return false;
+      if(old_q > 0 && !(q > 0)) return false; // a positive face never becomes non-positive
+      if(strict ? !(q > floor) : !(q >= floor)) return false;
     }
-    return settings.acceptance == Acceptance::STRICT || new_sum > old_sum;
+    return strict || new_sum > old_sum;
   };
 
   // Visits one free vertex; returns +1 when it moved, -1 when it was refused, 0 otherwise.
   // `halved` and `bounded` count moves kept at a shortened step and candidates refused by the bounds.
-  auto visit = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
+  auto decide = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
     const vertex_descriptor v = cm.free_vertex(slot);
     const std::uint32_t self = cm.free_index(slot);
     Move_decision decision;
@@ -316,7 +363,25 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       decision.old_min_quality = HUGE_VAL;
       for(std::uint32_t f : star) decision.old_min_quality = (std::min)(decision.old_min_quality, quality[f]);
     }
-    boost::container::small_vector<double, 16> after;
+    // Scratch on the stack for the usual patch (ring and star of at most 32):
+    // the positions of the patch, read once, and the star's new qualities.
+    constexpr std::size_t stack_patch = 32;
+    const Index_span ring = cm.ring(slot);
+    alignas(Vec3) unsigned char patch_on_stack[sizeof(Vec3) * (stack_patch + 1)]; // uninitialised
+    double after_on_stack[stack_patch];
+    std::vector<double> after_on_heap;
+    double* after = after_on_stack;
+    if(star.size() > stack_patch)
+    {
+      after_on_heap.resize(star.size());
+      after = after_on_heap.data();
+    }
+    Vec3* patch = nullptr;
+    if(settings.use_safety_constraints && ring.size() <= stack_patch && cm.star_places(slot))
+    {
+      patch = new(patch_on_stack) Vec3(decision.old_position);
+      for(std::size_t k = 0; k < ring.size(); ++k) new(patch + k + 1) Vec3(cm.point(ring[k]));
+    }
     // Tries `target` and, with step control, points halfway there, a quarter...
     auto try_towards = [&](const Vec3& target) {
       const Vec3 step = target - decision.old_position;
@@ -325,12 +390,13 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       {
         const Vec3 tried = attempt == 0 ? target : decision.old_position + step * fraction;
         cm.set_point(self, tried);
+        if(patch) patch[0] = tried;
         if((bound_deviation || bound_normals) && !within_bounds(slot))
         {
           ++bounded;
           continue;
         }
-        if(!settings.use_safety_constraints || passes_quality_check(star, decision, after))
+        if(!settings.use_safety_constraints || passes_quality_check(slot, star, patch, decision, after))
         {
           decision.candidate = tried;
           decision.accepted = true;
@@ -349,7 +415,6 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       // normal of the star), so that untangling does not pull the vertex off the surface.
       Vec3 centroid, normal;
       std::size_t count = 0;
-      const Index_span ring = cm.ring(slot);
       for(std::size_t k = 0; k < ring.size(); ++k)
         if(cm.joined_by_edge(slot, k))
         {
@@ -367,12 +432,37 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     if(decision.accepted)
     {
       moved_ever[slot] = 1;
-      for(std::size_t k = 0; k < after.size(); ++k) quality[star[k]] = after[k];
+      if(settings.use_safety_constraints)
+        for(std::size_t k = 0; k < star.size(); ++k) quality[star[k]] = after[k];
     }
     else
       cm.set_point(self, decision.old_position);
     observer(v, decision);
     return decision.accepted ? 1 : -1;
+  };
+
+  auto visit = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
+    if(!may_skip) return decide(slot, halved, bounded);
+    Settled& state = settled[slot];
+    if(state.since != 0 && !ring_moved_since(slot, state.since))
+    {
+      bounded += state.bounded;
+      return state.outcome;
+    }
+    const std::size_t bounded_before = bounded;
+    const int outcome = decide(slot, halved, bounded);
+    if(outcome > 0)
+    {
+      moved_at[cm.free_index(slot)] = sweep;
+      state.since = 0;
+    }
+    else
+    {
+      state.since = sweep;
+      state.outcome = std::int8_t(outcome);
+      state.bounded = std::uint32_t(bounded - bounded_before);
+    }
+    return outcome;
   };
 
   // Writes the moved vertices back through the point map; the others keep their exact points.
@@ -391,6 +481,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     std::size_t moved = 0, rejected = 0, visited = 0, visited_at_last_call = 0;
     for(const std::vector<std::uint32_t>& colour : classes)
     {
+      ++sweep;
       for(std::size_t first = 0; first < colour.size() && !report.interrupted; first += callback_block_size)
       {
         const std::size_t last = (std::min)(colour.size(), first + callback_block_size);

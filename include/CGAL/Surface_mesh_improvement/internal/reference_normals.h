@@ -4,14 +4,17 @@
 #ifndef CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_REFERENCE_NORMALS_H
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_REFERENCE_NORMALS_H
 
-#include <CGAL/Surface_mesh_improvement/internal/mesh_access.h>
+#include <CGAL/Surface_mesh_improvement/internal/compact_mesh.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace CGAL {
@@ -40,20 +43,22 @@ struct Reference_normals
 //    never turn over), and a folded or degenerate input face takes the
 //    area-weighted normal of the sound faces sharing a vertex with it, so that it
 //    reads as negative and can be untangled.
-template <class PolygonMesh, class VertexPointMap, class FaceIndexMap>
-Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPointMap vpm, FaceIndexMap fim)
+template <class PolygonMesh, class Compact, class FaceIndexMap>
+Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm, FaceIndexMap fim)
 {
-  const Mesh_access<PolygonMesh, VertexPointMap> access(pmesh, vpm);
-  const std::size_t face_count = index_bound(faces(pmesh), fim);
+  // Everything but the face adjacency is read from the flat arrays of `cm`.
+  const std::size_t face_count = cm.number_of_face_indices();
   Reference_normals result;
   result.normal_of_face.assign(face_count, Vec3());
 
-  std::vector<Vec3> area(face_count);
+  std::vector<Vec3> area(face_count), unit(face_count);
   Vec3 total_area;
   for(auto f : faces(pmesh))
   {
-    area[get(fim, f)] = access.vector_area(f);
-    total_area += area[get(fim, f)];
+    const std::uint32_t i = std::uint32_t(get(fim, f));
+    area[i] = cm.vector_area_of(i);
+    unit[i] = normalized(area[i]);
+    total_area += area[i];
   }
 
   // Plane test: every vertex within tolerance of the plane of the total vector area.
@@ -63,14 +68,14 @@ Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPoin
     Vec3 lo(HUGE_VAL, HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
     for(auto v : vertices(pmesh))
     {
-      const Vec3 p = access.position(v);
+      const Vec3& p = cm.point(cm.index(v));
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
-    const Vec3 origin = access.position(*vertices(pmesh).begin());
+    const Vec3 origin = cm.point(cm.index(*vertices(pmesh).begin()));
     double max_offset = 0;
     for(auto v : vertices(pmesh))
-      max_offset = std::max(max_offset, std::abs(dot(access.position(v) - origin, plane_normal)));
+      max_offset = std::max(max_offset, std::abs(dot(cm.point(cm.index(v)) - origin, plane_normal)));
     if(max_offset <= planarity_tolerance * length(hi - lo))
     {
       std::fill(result.normal_of_face.begin(), result.normal_of_face.end(), plane_normal);
@@ -83,13 +88,13 @@ Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPoin
   std::vector<char> sound(face_count, 0);
   for(auto f : faces(pmesh))
   {
-    const std::size_t i = get(fim, f);
-    const Vec3 n = normalized(area[i]);
-    if(n == Vec3() || access.signed_quality(f, n) < sound_face_min_quality) continue;
+    const std::uint32_t i = std::uint32_t(get(fim, f));
+    const Vec3& n = unit[i];
+    if(n == Vec3() || cm.signed_quality_of(i, n) < sound_face_min_quality) continue;
     Vec3 neighbours;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
       if(!is_border(opposite(h, pmesh), pmesh))
-        neighbours += normalized(area[get(fim, face(opposite(h, pmesh), pmesh))]);
+        neighbours += unit[get(fim, face(opposite(h, pmesh), pmesh))];
     sound[i] = dot(n, neighbours) >= 0;
   }
 
@@ -98,7 +103,7 @@ Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPoin
     const std::size_t i = get(fim, f);
     if(sound[i])
     {
-      result.normal_of_face[i] = normalized(area[i]);
+      result.normal_of_face[i] = unit[i];
       continue;
     }
     Vec3 from_sound, from_all;
@@ -115,6 +120,15 @@ Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPoin
     result.normal_of_face[i] = n;
   }
   return result;
+}
+
+// The same, for a mesh without a working copy: builds the flat arrays first.
+template <class PolygonMesh, class VertexPointMap, class FaceIndexMap>
+Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPointMap vpm, FaceIndexMap fim)
+{
+  auto vim = CGAL::get_initialized_vertex_index_map(pmesh, CGAL::parameters::default_values());
+  const Compact_mesh<PolygonMesh, VertexPointMap, decltype(vim), FaceIndexMap> cm(pmesh, vpm, vim, fim);
+  return compute_reference_normals_of_copy(pmesh, cm, fim);
 }
 
 } // namespace internal

@@ -10,7 +10,9 @@
 #include <boost/container/small_vector.hpp>
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_improvement {
@@ -30,41 +32,75 @@ namespace internal {
 template <class PointRange>
 bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& result)
 {
+  // Fixed-size scratch on the stack: no allocation, no initialisation; larger
+  // rings (rare: valence above 32) take the same steps on the heap.
+  constexpr std::size_t stack_size = 32;
   const std::size_t k = neighbours.size();
+  double stack_scratch[5 * stack_size];
+  std::vector<double> heap_scratch;
+  double* scratch = stack_scratch;
+  if(k > stack_size)
+  {
+    heap_scratch.resize(5 * k);
+    scratch = heap_scratch.data();
+  }
+  double *dx = scratch, *dy = scratch + k, *dz = scratch + 2 * k, *best_cosine = scratch + 3 * k;
+  std::size_t stack_best[stack_size];
+  std::vector<std::size_t> heap_best;
+  std::size_t* best = stack_best;
+  if(k > stack_size)
+  {
+    heap_best.resize(k);
+    best = heap_best.data();
+  }
   // Unit directions from p0, once: the widest angle is the smallest cosine.
-  boost::container::small_vector<Vec3, 16> direction(k);
-  boost::container::small_vector<char, 16> usable(k);
+  // An unusable neighbour (at p0) gets the null direction and no partner.
   for(std::size_t i = 0; i < k; ++i)
   {
     const Vec3 d = neighbours[i] - p0;
     const double l = length(d);
-    usable[i] = l > 0;
-    direction[i] = usable[i] ? d * (1.0 / l) : Vec3();
+    const double inverse = l > 0 ? 1.0 / l : 0.;
+    dx[i] = d.x * inverse;
+    dy[i] = d.y * inverse;
+    dz[i] = d.z * inverse;
+    best_cosine[i] = l > 0 ? 2. : -HUGE_VAL;
+    best[i] = k;
+  }
+  // Widest partner of each neighbour. The cosine is symmetric, so each pair is
+  // measured once; both partners see their candidates in increasing index order,
+  // so ties go to the first, as a row-by-row search would.
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    if(best_cosine[i] < -1) continue;
+    for(std::size_t j = i + 1; j < k; ++j)
+    {
+      if(best_cosine[j] < -1) continue;
+      const double cosine = dx[i] * dx[j] + dy[i] * dy[j] + dz[i] * dz[j];
+      if(cosine < best_cosine[i])
+      {
+        best_cosine[i] = cosine;
+        best[i] = j;
+      }
+      if(cosine < best_cosine[j])
+      {
+        best_cosine[j] = cosine;
+        best[j] = i;
+      }
+    }
   }
   Vec3 sum;
   std::size_t count = 0;
   for(std::size_t i = 0; i < k; ++i)
   {
-    if(!usable[i]) continue;
-    std::size_t best = k;
-    double best_cosine = 2;
-    for(std::size_t j = 0; j < k; ++j)
-    {
-      if(j == i || !usable[j]) continue;
-      const double cosine = dot(direction[i], direction[j]);
-      if(cosine < best_cosine)
-      {
-        best_cosine = cosine;
-        best = j;
-      }
-    }
-    if(best == k) continue;
-    const Vec3 chord = neighbours[i] - neighbours[best];
-    const double chord_length = length(chord);
-    if(!(chord_length > 0)) continue; // p_i and p_j coincide: no direction
-    const Vec3 u = chord * (1.0 / chord_length);
-    const Vec3 midpoint = (neighbours[i] + neighbours[best]) * 0.5;
-    sum += p0 + u * dot(midpoint - p0, u);
+    if(best[i] == k) continue;
+    const Vec3 a = neighbours[i];
+    const Vec3 b = neighbours[best[i]];
+    const Vec3 chord = a - b;
+    const double chord_sq = squared_length(chord);
+    if(!(chord_sq > 0)) continue; // p_i and p_j coincide: no direction
+    const Vec3 midpoint = (a + b) * 0.5;
+    // p0 + u (u . (m - p0)) with u the unit chord, written without the square root.
+    sum += p0 + chord * (dot(midpoint - p0, chord) / chord_sq);
     ++count;
   }
   if(count == 0) return false;
@@ -80,9 +116,15 @@ struct Trapezium_rule
   template <class vertex_descriptor, class Compact>
   bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
   {
-    boost::container::small_vector<Vec3, 16> points;
-    for(std::uint32_t w : mesh.ring(mesh.slot_of(v))) points.push_back(mesh.point(w));
-    return trapezium_position(mesh.position(v), points, candidate);
+    // The ring's positions are read in place, without a copy.
+    struct Ring_points
+    {
+      const Compact& mesh;
+      Index_span ring;
+      std::size_t size() const { return ring.size(); }
+      const Vec3& operator[](std::size_t i) const { return mesh.point(ring[i]); }
+    };
+    return trapezium_position(mesh.position(v), Ring_points{mesh, mesh.ring(mesh.slot_of(v))}, candidate);
   }
 };
 
