@@ -1,8 +1,17 @@
-# Speed and memory of the smoothers: plain drivers, not tests (see benchmark/README.md).
+# Speed and memory of the smoothers: plain drivers, not tests (see benchmark/RESULTS.md; scripts/bench.sh runs it).
 add_executable(smoother_comparison smoother_comparison.cpp)
 target_link_libraries(smoother_comparison PRIVATE CGAL::Surface_mesh_improvement)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(smoother_comparison PRIVATE CGAL::TBB_support)
+endif()
+# Eigen runs the jet fits of the `projection(Projection::JET)` row (CGAL::Monge_via_jet_fitting);
+# without it that row is left out.
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+include(CGAL_Eigen3_support)
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(smoother_comparison PRIVATE CGAL::Eigen3_support)
+else()
+  message(STATUS "Eigen 3.3 not found: smoother_comparison is built without its jet projection row")
 endif()
 # OpenMesh, when Debian's libopenmesh-dev is installed, as a peer to compare with.
 find_path(SMI_OPENMESH_INCLUDE_DIR OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh)

@@ -1,15 +1,40 @@
-// Speed of TD against the other smoothers a CGAL user can call, on copies of
-// the same mesh in one process. Usage:
+// Speed and memory of TD against the other smoothers a CGAL user can call
+// (issue 6). Usage:
 //   smoother_comparison MESH [--subdivisions S] [--passes P] [--only td]
-// MESH is subdivided S times with Loop's scheme (default 3), then each smoother
-// runs P passes (default 5). Prints vertex-iterations per second and the ratio
-// to single-threaded TD, and the peak resident memory of the process.
+//                       [--scaling A..B] [--no-comparison] [--out DIR]
+//
+// Side-by-side comparison (unless --no-comparison): MESH is subdivided S times
+// with Loop's scheme (default 3), then each smoother runs P passes (default 5)
+// on its own copy of the mesh, in this process. Prints vertex-iterations per
+// second and the ratio to single-threaded TD; the set-up of a TD call (a call
+// with 0 passes) with and without the jet projection; the peak resident memory.
+//
+// Scaling series (--scaling A..B, e.g. 0..4): for every S in A..B, a fresh
+// child process reads MESH, subdivides it S times and runs TD on 1 and on 2
+// threads (each on its own copy of the mesh). It measures the time per
+// vertex-iteration and memory in two ways:
+//   - heap: this driver replaces operator new/delete and counts the bytes
+//     live in the heap (malloc_usable_size of every block). The mesh's memory
+//     is the growth of the live bytes from before reading MESH to after the
+//     subdivision (what the Surface_mesh holds, capacity included); the extra
+//     memory of a TD call is the peak of the live bytes during the call minus
+//     the live bytes before it.
+//   - resident: the resident-set growth while building the mesh (VmRSS, after
+//     malloc_trim), and the high-water mark VmHWM during the call (reset with
+//     /proc/self/clear_refs 5 just before it) minus VmRSS before it.
+// The memory ratio of a call is (mesh + extra peak of the call) / mesh, with
+// the heap numbers: the peak memory of TD in units of the mesh's own memory.
+//
+// At the end it prints the targets of issue 6 with the ratios measured in this
+// run, each "met" or "not met". With --out DIR the tables are also written to
+// DIR/comparison.md, DIR/scaling.md and DIR/targets.md.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_improvement/laplacian_smoothing.h>
+#include <CGAL/Surface_mesh_improvement/projection.h>
 #include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
 #include <CGAL/subdivision_method_3.h>
 
@@ -21,16 +46,91 @@
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 #endif
 
+#include <malloc.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <functional>
-#include <iomanip>
 #include <iostream>
+#include <new>
+#include <sstream>
 #include <string>
 #include <vector>
+
+// ---------------------------------------------------------------------------
+// Heap accounting: every operator new/delete of the program goes through here.
+// Counting is switched on only in the children of the scaling series, before
+// they read the mesh, so the side-by-side timings carry no counting cost.
+namespace heap {
+bool counting = false;
+std::atomic<long long> live{0};
+std::atomic<long long> peak{0};
+
+inline void on_alloc(void* p)
+{
+  if(!counting || !p) return;
+  const long long now = live.fetch_add(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed) +
+                        static_cast<long long>(malloc_usable_size(p));
+  long long seen = peak.load(std::memory_order_relaxed);
+  while(now > seen && !peak.compare_exchange_weak(seen, now, std::memory_order_relaxed)) {}
+}
+inline void on_free(void* p)
+{
+  if(counting && p) live.fetch_sub(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
+}
+void* allocate(std::size_t n)
+{
+  void* p = std::malloc(n ? n : 1);
+  if(!p) throw std::bad_alloc();
+  on_alloc(p);
+  return p;
+}
+void* allocate_aligned(std::size_t n, std::size_t alignment)
+{
+  void* p = nullptr;
+  if(posix_memalign(&p, std::max(alignment, sizeof(void*)), n ? n : 1) != 0) throw std::bad_alloc();
+  on_alloc(p);
+  return p;
+}
+void release(void* p) noexcept
+{
+  on_free(p);
+  std::free(p);
+}
+void reset_peak() { peak.store(live.load()); }
+} // namespace heap
+
+void* operator new(std::size_t n) { return heap::allocate(n); }
+void* operator new[](std::size_t n) { return heap::allocate(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept
+{
+  try { return heap::allocate(n); } catch(...) { return nullptr; }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept
+{
+  try { return heap::allocate(n); } catch(...) { return nullptr; }
+}
+void* operator new(std::size_t n, std::align_val_t a) { return heap::allocate_aligned(n, std::size_t(a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return heap::allocate_aligned(n, std::size_t(a)); }
+void operator delete(void* p) noexcept { heap::release(p); }
+void operator delete[](void* p) noexcept { heap::release(p); }
+void operator delete(void* p, std::size_t) noexcept { heap::release(p); }
+void operator delete[](void* p, std::size_t) noexcept { heap::release(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { heap::release(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { heap::release(p); }
+void operator delete(void* p, std::align_val_t) noexcept { heap::release(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { heap::release(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { heap::release(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { heap::release(p); }
 
 namespace SMI = CGAL::Surface_mesh_improvement;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -38,6 +138,8 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 namespace {
+
+constexpr double MiB = 1024.0 * 1024.0;
 
 double seconds_of(const std::function<void()>& job)
 {
@@ -53,105 +155,501 @@ double peak_resident_mib()
   return double(usage.ru_maxrss) / 1024.0;
 }
 
+// A "VmRSS:" / "VmHWM:" line of /proc/self/status, in bytes (-1 if absent).
+double status_bytes(const char* key)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  const std::size_t n = std::strlen(key);
+  while(std::getline(status, line))
+    if(line.compare(0, n, key) == 0) return std::atof(line.c_str() + n) * 1024.0;
+  return -1;
+}
+
+// Resets VmHWM to the current VmRSS (Linux >= 4.0); false if not allowed.
+bool reset_resident_high_water_mark()
+{
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.flush();
+  return bool(clear);
+}
+
+std::string load_average()
+{
+  std::ifstream f("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  if(!(f >> a >> b >> c)) return "unknown";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f %.2f %.2f", a, b, c);
+  return text;
+}
+
+std::string format(const char* fmt, double value)
+{
+  char text[64];
+  std::snprintf(text, sizeof text, fmt, value);
+  return text;
+}
+
+std::string verdict(bool met) { return met ? "met" : "not met"; }
+
+bool read_and_subdivide(const char* file, unsigned subdivisions, Mesh& mesh)
+{
+  if(!PMP::IO::read_polygon_mesh(file, mesh) || is_empty(mesh)) return false;
+  if(subdivisions > 0)
+    CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(subdivisions));
+  return true;
+}
+
+template <typename Smooth>
+void run_td(Mesh& mesh, unsigned threads, const Smooth& smooth)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(threads > 1)
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    smooth(mesh, CGAL::Parallel_tag());
+    return;
+  }
+#endif
+  (void)threads;
+  smooth(mesh, CGAL::Sequential_tag());
+}
+
+// ---------------------------------------------------------------------------
+// Scaling series: one child process per size.
+struct Scaling_call
+{
+  double seconds = -1;        // the fastest of `runs` calls
+  int runs = 0;
+  double extra_heap = -1;     // bytes
+  double extra_resident = -1; // bytes, -1 when VmHWM cannot be reset
+};
+
+struct Scaling_row
+{
+  int ok = 0;
+  unsigned subdivisions = 0;
+  double vertices = 0, faces = 0;
+  double mesh_heap = 0, mesh_resident = 0;
+  Scaling_call td[2]; // 1 thread, 2 threads
+  int same_result = -1; // 1 / 0, -1 when the 2-thread run is not built
+  double child_peak_resident = 0;
+};
+
+Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passes, Mesh& result)
+{
+  result = mesh;
+  Scaling_call call;
+  malloc_trim(0);
+  const double heap_before = double(heap::live.load());
+  const double resident_before = status_bytes("VmRSS:");
+  const bool hwm = reset_resident_high_water_mark();
+  heap::reset_peak();
+  call.seconds = seconds_of([&] {
+    run_td(result, threads, [&](Mesh& m, auto tag) {
+      SMI::trapezium_drawing<decltype(tag)>(m, CGAL::parameters::number_of_iterations(passes));
+    });
+  });
+  call.extra_heap = double(heap::peak.load()) - heap_before;
+  if(hwm) call.extra_resident = status_bytes("VmHWM:") - resident_before;
+  call.runs = 1;
+  // Small meshes take milliseconds: repeat the call (on fresh copies) until about a second
+  // has been measured, and keep the fastest, so that a busy moment of a shared machine
+  // weighs less.
+  double total = call.seconds;
+  while(total < 1.0 && call.runs < 50)
+  {
+    Mesh again = mesh;
+    const double t = seconds_of([&] {
+      run_td(again, threads, [&](Mesh& m, auto tag) {
+        SMI::trapezium_drawing<decltype(tag)>(m, CGAL::parameters::number_of_iterations(passes));
+      });
+    });
+    call.seconds = std::min(call.seconds, t);
+    total += t;
+    ++call.runs;
+  }
+  return call;
+}
+
+Scaling_row scaling_child(const char* file, unsigned subdivisions, unsigned passes)
+{
+  Scaling_row row;
+  row.subdivisions = subdivisions;
+  heap::counting = true;
+  malloc_trim(0);
+  const double heap_start = double(heap::live.load());
+  const double resident_start = status_bytes("VmRSS:");
+  Mesh mesh;
+  if(!read_and_subdivide(file, subdivisions, mesh)) return row;
+  malloc_trim(0);
+  row.mesh_heap = double(heap::live.load()) - heap_start;
+  row.mesh_resident = status_bytes("VmRSS:") - resident_start;
+  row.vertices = double(num_vertices(mesh));
+  row.faces = double(num_faces(mesh));
+
+  Mesh one_thread, two_threads;
+  row.td[0] = measured_td_call(mesh, 1, passes, one_thread);
+#ifdef CGAL_LINKED_WITH_TBB
+  row.td[1] = measured_td_call(mesh, 2, passes, two_threads);
+  row.same_result = 1;
+  for(auto v : vertices(mesh))
+    if(one_thread.point(v) != two_threads.point(v)) { row.same_result = 0; break; }
+#endif
+  row.child_peak_resident = peak_resident_mib() * MiB;
+  row.ok = 1;
+  return row;
+}
+
+bool run_scaling_size(const char* file, unsigned subdivisions, unsigned passes, Scaling_row& row)
+{
+  int channel[2];
+  if(pipe(channel) != 0) return false;
+  std::cout.flush();
+  const pid_t child = fork();
+  if(child < 0) return false;
+  if(child == 0)
+  {
+    close(channel[0]);
+    const Scaling_row measured = scaling_child(file, subdivisions, passes);
+    const ssize_t written = write(channel[1], &measured, sizeof measured);
+    _exit(written == ssize_t(sizeof measured) && measured.ok ? 0 : 1);
+  }
+  close(channel[1]);
+  std::size_t got = 0;
+  char* bytes = reinterpret_cast<char*>(&row);
+  while(got < sizeof row)
+  {
+    const ssize_t n = read(channel[0], bytes + got, sizeof row - got);
+    if(n <= 0) break;
+    got += std::size_t(n);
+  }
+  close(channel[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return got == sizeof row && row.ok && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+void emit(const std::string& text, const std::string& out_dir, const char* name)
+{
+  std::cout << text << std::flush;
+  if(out_dir.empty()) return;
+  std::ofstream file(out_dir + "/" + name);
+  file << text;
+  if(!file) std::cerr << "smoother_comparison: cannot write " << out_dir << "/" << name << "\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
-  if(argc < 2)
+  const char* usage =
+    "usage: smoother_comparison MESH [--subdivisions S] [--passes P] [--only td]\n"
+    "                           [--scaling A..B] [--no-comparison] [--out DIR]\n";
+  if(argc < 2 || argv[1][0] == '-')
   {
-    std::cerr << "usage: smoother_comparison MESH [--subdivisions S] [--passes P] [--only td]\n";
+    std::cerr << usage;
     return 1;
   }
   unsigned subdivisions = 3, passes = 5;
-  bool only_td = false;
+  int scaling_first = -1, scaling_last = -1;
+  bool only_td = false, comparison = true;
+  std::string out_dir;
   for(int i = 2; i < argc; ++i)
   {
-    if(!std::strcmp(argv[i], "--subdivisions") && i + 1 < argc) subdivisions = unsigned(std::atoi(argv[++i]));
-    else if(!std::strcmp(argv[i], "--passes") && i + 1 < argc) passes = unsigned(std::atoi(argv[++i]));
-    else if(!std::strcmp(argv[i], "--only") && i + 1 < argc) only_td = std::string(argv[++i]) == "td";
+    const bool has_value = i + 1 < argc;
+    if(!std::strcmp(argv[i], "--subdivisions") && has_value) subdivisions = unsigned(std::atoi(argv[++i]));
+    else if(!std::strcmp(argv[i], "--passes") && has_value) passes = unsigned(std::atoi(argv[++i]));
+    else if(!std::strcmp(argv[i], "--only") && has_value) only_td = std::string(argv[++i]) == "td";
+    else if(!std::strcmp(argv[i], "--no-comparison")) comparison = false;
+    else if(!std::strcmp(argv[i], "--out") && has_value) out_dir = argv[++i];
+    else if(!std::strcmp(argv[i], "--scaling") && has_value)
+    {
+      if(std::sscanf(argv[++i], "%d..%d", &scaling_first, &scaling_last) != 2 || scaling_first < 0 ||
+         scaling_last < scaling_first || scaling_last > 6)
+      {
+        std::cerr << "smoother_comparison: --scaling takes A..B with 0 <= A <= B <= 6\n";
+        return 1;
+      }
+    }
+    else
+    {
+      std::cerr << "smoother_comparison: unknown or incomplete option '" << argv[i] << "'\n" << usage;
+      return 1;
+    }
   }
-  Mesh base;
-  if(!PMP::IO::read_polygon_mesh(argv[1], base) || is_empty(base))
+  if(passes == 0)
   {
-    std::cerr << "cannot read " << argv[1] << "\n";
-    return 2;
+    std::cerr << "smoother_comparison: --passes must be at least 1\n";
+    return 1;
   }
-  if(subdivisions > 0) CGAL::Subdivision_method_3::Loop_subdivision(base, CGAL::parameters::number_of_iterations(subdivisions));
-  const double vertex_iterations = double(num_vertices(base)) * passes;
-  std::cout << "mesh: " << argv[1] << ", " << subdivisions << " Loop subdivisions, " << num_vertices(base)
-            << " vertices, " << num_faces(base) << " faces; " << passes << " passes\n"
-            << "memory after building the mesh: " << std::fixed << std::setprecision(1) << peak_resident_mib()
-            << " MiB peak resident\n";
+  std::cout << "load average at start: " << load_average() << " (1, 5, 15 min), " << sysconf(_SC_NPROCESSORS_ONLN)
+            << " cores online\n";
 
+  // --- scaling series first: the children are forked before this process starts TBB threads.
+  std::vector<Scaling_row> scaling;
+  if(scaling_first >= 0)
+  {
+    std::cout << "scaling: " << argv[1] << ", " << scaling_first << ".." << scaling_last
+              << " Loop subdivisions, " << passes << " passes, one child process per size\n";
+    for(int s = scaling_first; s <= scaling_last; ++s)
+    {
+      Scaling_row row;
+      if(!run_scaling_size(argv[1], unsigned(s), passes, row))
+      {
+        std::cerr << "smoother_comparison: the scaling run with " << s << " subdivisions failed\n";
+        return 2;
+      }
+      std::cout << "  " << s << " subdivisions: " << std::size_t(row.vertices) << " vertices, TD 1 thread "
+                << format("%.3f", row.td[0].seconds) << " s, 2 threads " << format("%.3f", row.td[1].seconds)
+                << " s, load average " << load_average() << std::endl;
+      scaling.push_back(row);
+    }
+  }
+
+  // --- side by side
   struct Row { std::string name; double seconds; };
   std::vector<Row> rows;
-  auto run = [&](const std::string& name, const std::function<void(Mesh&)>& smooth) {
-    Mesh m = base;
-    rows.push_back({name, seconds_of([&] { smooth(m); })});
-    std::cout << "  " << std::left << std::setw(44) << name << std::right << std::setw(9) << std::setprecision(3)
-              << rows.back().seconds << " s  " << std::setw(7) << std::setprecision(2)
-              << vertex_iterations / rows.back().seconds / 1e6 << " M vertex-iterations/s  peak "
-              << std::setprecision(1) << peak_resident_mib() << " MiB" << std::endl;
+  double td_setup = -1, jet_setup = -1, td_jet = -1;
+  std::size_t jet_fallbacks = 0;
+  double vertex_iterations = 0;
+  std::size_t compared_vertices = 0;
+  auto find = [&](const std::string& prefix) -> double {
+    for(const Row& r : rows)
+      if(r.name.compare(0, prefix.size(), prefix) == 0) return r.seconds;
+    return -1;
   };
-
-  SMI::Improvement_report td_report;
-  run("TD, quality check, 1 thread", [&](Mesh& m) {
-    td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
-  });
-  std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
-  for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
-    std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
-  std::cout << std::endl;
-#ifdef CGAL_LINKED_WITH_TBB
-  run("TD, quality check, 2 threads", [&](Mesh& m) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-    SMI::trapezium_drawing<CGAL::Parallel_tag>(m, CGAL::parameters::number_of_iterations(passes));
-  });
-#endif
-  if(!only_td)
+  if(comparison)
   {
-    run("Laplacian (this package), 1 thread", [&](Mesh& m) {
-      SMI::laplacian_smoothing(m, CGAL::parameters::number_of_iterations(passes));
-    });
-    run("CGAL tangential_relaxation", [&](Mesh& m) {
-      PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(passes));
-    });
-    run("CGAL angle_and_area_smoothing (defaults)", [&](Mesh& m) {
-      PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(passes));
-    });
-#ifdef SMI_WITH_OPENMESH
+    Mesh base;
+    if(!read_and_subdivide(argv[1], subdivisions, base))
     {
-      using OM = OpenMesh::TriMesh_ArrayKernelT<>;
-      OM om;
-      std::vector<OM::VertexHandle> handles;
-      for(auto v : vertices(base))
-        handles.push_back(om.add_vertex(OM::Point(float(base.point(v).x()), float(base.point(v).y()), float(base.point(v).z()))));
-      for(auto f : faces(base))
-      {
-        std::vector<OM::VertexHandle> c;
-        for(auto v : CGAL::vertices_around_face(halfedge(f, base), base)) c.push_back(handles[std::size_t(v)]);
-        om.add_face(c);
-      }
-      om.request_vertex_normals();
-      om.request_face_normals();
-      om.update_normals();
-      rows.push_back({"OpenMesh JacobiLaplaceSmootherT (tangential, C0)", seconds_of([&] {
-                        OpenMesh::Smoother::JacobiLaplaceSmootherT<OM> smoother(om);
-                        smoother.initialize(OpenMesh::Smoother::SmootherT<OM>::Tangential,
-                                            OpenMesh::Smoother::SmootherT<OM>::C0);
-                        smoother.smooth(passes);
-                      })});
-      std::cout << "  " << std::left << std::setw(44) << rows.back().name << std::right << std::setw(9)
-                << std::setprecision(3) << rows.back().seconds << " s  " << std::setw(7) << std::setprecision(2)
-                << vertex_iterations / rows.back().seconds / 1e6 << " M vertex-iterations/s  peak "
-                << std::setprecision(1) << peak_resident_mib() << " MiB" << std::endl;
+      std::cerr << "cannot read " << argv[1] << "\n";
+      return 2;
+    }
+    compared_vertices = num_vertices(base);
+    vertex_iterations = double(num_vertices(base)) * passes;
+    std::cout << "comparison: " << argv[1] << ", " << subdivisions << " Loop subdivisions, " << num_vertices(base)
+              << " vertices, " << num_faces(base) << " faces; " << passes << " passes\n"
+              << "memory after building the mesh: " << format("%.1f", peak_resident_mib()) << " MiB peak resident\n";
+
+    auto report_row = [&] {
+      std::cout << "  " << rows.back().name << ": " << format("%.3f", rows.back().seconds) << " s, "
+                << format("%.2f", vertex_iterations / rows.back().seconds / 1e6) << " M vertex-iterations/s, peak "
+                << format("%.1f", peak_resident_mib()) << " MiB, load average " << load_average() << std::endl;
+    };
+    auto run = [&](const std::string& name, const std::function<void(Mesh&)>& smooth) {
+      Mesh m = base;
+      rows.push_back({name, seconds_of([&] { smooth(m); })});
+      report_row();
+    };
+
+    SMI::Improvement_report td_report;
+    run("TD, quality check, 1 thread", [&](Mesh& m) {
+      td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
+    });
+    std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
+    for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
+      std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
+    std::cout << std::endl;
+#ifdef CGAL_LINKED_WITH_TBB
+    run("TD, quality check, 2 threads", [&](Mesh& m) {
+      run_td(m, 2, [&](Mesh& mm, auto tag) {
+        SMI::trapezium_drawing<decltype(tag)>(mm, CGAL::parameters::number_of_iterations(passes));
+      });
+    });
+#endif
+    {
+      // Set-up of a call: a call with 0 passes (working copy, reference normals, colouring, write-back).
+      Mesh m = base;
+      td_setup = seconds_of([&] { SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(0)); });
+      std::cout << "  TD set-up of a call (0 passes): " << format("%.3f", td_setup) << " s" << std::endl;
+    }
+#ifdef CGAL_EIGEN3_ENABLED
+    {
+      Mesh m = base;
+      jet_setup = seconds_of([&] {
+        SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(0));
+      });
+      std::cout << "  TD + jet set-up of a call (0 passes, jet fits included): " << format("%.3f", jet_setup) << " s"
+                << std::endl;
+    }
+    {
+      SMI::Improvement_report jet_report;
+      run("TD + jet projection, 1 thread", [&](Mesh& m) {
+        jet_report = SMI::trapezium_drawing(
+          m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(passes));
+      });
+      td_jet = rows.back().seconds;
+      jet_fallbacks = jet_report.number_of_projection_fallbacks;
     }
 #endif
+    if(!only_td)
+    {
+      run("Laplacian (this package), 1 thread", [&](Mesh& m) {
+        SMI::laplacian_smoothing(m, CGAL::parameters::number_of_iterations(passes));
+      });
+      run("CGAL tangential_relaxation", [&](Mesh& m) {
+        PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(passes));
+      });
+      run("CGAL angle_and_area_smoothing (defaults)", [&](Mesh& m) {
+        PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(passes));
+      });
+#ifdef SMI_WITH_OPENMESH
+      {
+        using OM = OpenMesh::TriMesh_ArrayKernelT<>;
+        OM om;
+        std::vector<OM::VertexHandle> handles;
+        for(auto v : vertices(base))
+          handles.push_back(
+            om.add_vertex(OM::Point(float(base.point(v).x()), float(base.point(v).y()), float(base.point(v).z()))));
+        for(auto f : faces(base))
+        {
+          std::vector<OM::VertexHandle> c;
+          for(auto v : CGAL::vertices_around_face(halfedge(f, base), base)) c.push_back(handles[std::size_t(v)]);
+          om.add_face(c);
+        }
+        om.request_vertex_normals();
+        om.request_face_normals();
+        om.update_normals();
+        rows.push_back({"OpenMesh JacobiLaplaceSmootherT (tangential, C0)", seconds_of([&] {
+                          OpenMesh::Smoother::JacobiLaplaceSmootherT<OM> smoother(om);
+                          smoother.initialize(OpenMesh::Smoother::SmootherT<OM>::Tangential,
+                                              OpenMesh::Smoother::SmootherT<OM>::C0);
+                          smoother.smooth(passes);
+                        })});
+        report_row();
+      }
+#endif
+    }
+    std::cout << "load average at the end of the comparison: " << load_average() << "\n\n";
+
+    std::ostringstream table;
+    table << "Side by side: " << subdivisions << " Loop subdivisions, " << num_vertices(base) << " vertices, "
+          << num_faces(base) << " faces, " << passes << " passes, each smoother on its own copy.\n\n"
+          << "| smoother | seconds | M vertex-iterations/s | ns per vertex-iteration | TD (1 thread) time / this time |\n"
+          << "|---|---:|---:|---:|---:|\n";
+    for(const Row& r : rows)
+      table << "| " << r.name << " | " << format("%.3f", r.seconds) << " | "
+            << format("%.2f", vertex_iterations / r.seconds / 1e6) << " | "
+            << format("%.0f", r.seconds / vertex_iterations * 1e9) << " | "
+            << format("%.2f", rows.front().seconds / r.seconds) << " |\n";
+    table << "\nSet-up of a TD call (a call with 0 passes: working copy, reference normals, colouring, write-back): "
+          << format("%.3f", td_setup) << " s, so about " << format("%.3f", (rows.front().seconds - td_setup) / passes)
+          << " s per pass.\n";
+    if(jet_setup >= 0)
+      table << "With `projection(Projection::JET)` the set-up is " << format("%.3f", jet_setup)
+            << " s: the jet fits of a call take about " << format("%.3f", jet_setup - td_setup) << " s ("
+            << format("%.2f", (jet_setup - td_setup) / double(num_vertices(base)) * 1e6) << " us per vertex); "
+            << jet_fallbacks << " vertices fell back.\n";
+    else
+      table << "The jet projection row needs Eigen (CGAL::Eigen3_support): not built.\n";
+    table << "Peak resident memory of the process after the comparison: " << format("%.1f", peak_resident_mib())
+          << " MiB.\n\n";
+    emit(table.str(), out_dir, "comparison.md");
   }
-  std::cout << "\n| smoother | seconds | M vertex-iterations/s | TD (1 thread) speed / this |\n|---|---:|---:|---:|\n";
-  for(const Row& r : rows)
-    std::cout << "| " << r.name << " | " << std::setprecision(3) << r.seconds << " | " << std::setprecision(2)
-              << vertex_iterations / r.seconds / 1e6 << " | " << std::setprecision(2) << r.seconds / rows.front().seconds
+
+  if(!scaling.empty())
+  {
+    std::ostringstream table;
+    table << "Scaling: TD with the quality check, " << passes
+          << " passes, every size in a fresh child process; the time of a call is the fastest of `runs` calls "
+             "(repeated on fresh copies until about 1 s was measured).\n\n"
+          << "| subdivisions | vertices | faces | TD 1 thread s | runs | ns per vertex-iteration | TD 2 threads s | runs | "
+             "ns per vertex-iteration | 2 threads speed-up | same result |\n"
+          << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    for(const Scaling_row& r : scaling)
+    {
+      const double vi = r.vertices * passes;
+      table << "| " << r.subdivisions << " | " << std::size_t(r.vertices) << " | " << std::size_t(r.faces) << " | "
+            << format("%.3f", r.td[0].seconds) << " | " << r.td[0].runs << " | "
+            << format("%.0f", r.td[0].seconds / vi * 1e9) << " | ";
+      if(r.same_result >= 0)
+        table << format("%.3f", r.td[1].seconds) << " | " << r.td[1].runs << " | "
+              << format("%.0f", r.td[1].seconds / vi * 1e9) << " | "
+              << format("%.2f", r.td[0].seconds / r.td[1].seconds) << " | " << (r.same_result ? "yes" : "**no**")
               << " |\n";
+      else
+        table << "n/a | n/a | n/a | n/a | no TBB |\n";
+    }
+    table << "\nMemory (MiB) of the same runs (the first call of each). \"mesh\": heap growth while reading and "
+             "subdividing (live operator-new bytes, capacity included); \"mesh RSS\": resident-set growth for the same "
+             "(VmRSS, after malloc_trim); \"extra\": peak of the live heap bytes during the TD call minus those before "
+             "it; \"extra RSS\": VmHWM during the call (reset with /proc/self/clear_refs) minus VmRSS before it; "
+             "ratio = (mesh + extra) / mesh, the peak memory of the call in units of the mesh's own memory.\n\n"
+          << "| subdivisions | vertices | mesh | mesh RSS | 1 thread: extra | extra RSS | ratio | 2 threads: extra | "
+             "extra RSS | ratio | peak RSS of the child |\n"
+          << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    auto mib = [](double bytes) { return bytes >= 0 ? format("%.1f", bytes / MiB) : std::string("n/a"); };
+    for(const Scaling_row& r : scaling)
+    {
+      table << "| " << r.subdivisions << " | " << std::size_t(r.vertices) << " | " << mib(r.mesh_heap) << " | "
+            << mib(r.mesh_resident);
+      for(int t = 0; t < 2; ++t)
+      {
+        if(t == 1 && r.same_result < 0) { table << " | n/a | n/a | n/a"; continue; }
+        table << " | " << mib(r.td[t].extra_heap) << " | " << mib(r.td[t].extra_resident) << " | "
+              << format("%.2f", (r.mesh_heap + r.td[t].extra_heap) / r.mesh_heap);
+      }
+      table << " | " << mib(r.child_peak_resident) << " |\n";
+    }
+    table << "\nThe child holds the mesh and two working copies (one per thread count) at its peak.\n\n";
+    emit(table.str(), out_dir, "scaling.md");
+  }
+
+  // --- the targets of issue 6, from what this run measured
+  std::ostringstream targets;
+  targets << "Targets of issue 6, measured in this run (load average at the end: " << load_average() << "):\n\n"
+          << "| target | measured | verdict |\n|---|---:|---|\n";
+  const double td1 = find("TD, quality check, 1 thread"), td2 = find("TD, quality check, 2 threads");
+  const double relaxation = find("CGAL tangential_relaxation"), openmesh = find("OpenMesh");
+  auto ratio_line = [&](const std::string& what, double ratio, double target, bool measured) {
+    if(!measured) targets << "| " << what << " | not measured | not measured |\n";
+    else targets << "| " << what << " | " << format("%.2f", ratio) << "x | " << verdict(ratio >= target) << " |\n";
+  };
+  ratio_line("TD 1 thread speed / CGAL tangential_relaxation (at least 6x)", relaxation / td1, 6.0,
+             td1 > 0 && relaxation > 0);
+  ratio_line("TD 1 thread speed / OpenMesh JacobiLaplaceSmootherT (at least 1x)", openmesh / td1, 1.0,
+             td1 > 0 && openmesh > 0);
+  ratio_line("TD 2 threads speed / TD 1 thread, side by side (at least 1.8x)", td1 / td2, 1.8, td1 > 0 && td2 > 0);
+  if(!scaling.empty())
+  {
+    double fastest = 1e300, slowest = 0, worst_ratio = 0, worst_speedup = 1e300;
+    bool all_same = true, two_threads = true;
+    for(const Scaling_row& r : scaling)
+    {
+      const double ns = r.td[0].seconds / (r.vertices * passes) * 1e9;
+      fastest = std::min(fastest, ns);
+      slowest = std::max(slowest, ns);
+      for(int t = 0; t < (r.same_result >= 0 ? 2 : 1); ++t)
+        worst_ratio = std::max(worst_ratio, (r.mesh_heap + r.td[t].extra_heap) / r.mesh_heap);
+      if(r.same_result >= 0) worst_speedup = std::min(worst_speedup, r.td[0].seconds / r.td[1].seconds);
+      else two_threads = false;
+      all_same = all_same && r.same_result == 1;
+    }
+    const Scaling_row &first = scaling.front(), &last = scaling.back();
+    const std::string range = std::to_string(std::size_t(first.vertices)) + " to " +
+                              std::to_string(std::size_t(last.vertices)) + " vertices";
+    ratio_line("TD 2 threads speed / TD 1 thread, smallest over the scaling sizes (at least 1.8x)", worst_speedup,
+               1.8, two_threads);
+    const double spread = slowest / fastest - 1.0;
+    targets << "| TD 1 thread time per vertex-iteration, slowest / fastest - 1, " << range << " (at most 25%) | "
+            << format("%.0f", fastest) << " to " << format("%.0f", slowest) << " ns: " << format("%.0f", spread * 100)
+            << "% | " << verdict(spread <= 0.25) << " |\n"
+            << "| peak memory of a TD call / memory of the Surface_mesh, largest over the sizes and thread counts "
+               "(at most 2x) | "
+            << format("%.2f", worst_ratio) << "x | " << verdict(worst_ratio <= 2.0) << " |\n"
+            << "| same result on 1 and 2 threads, every size | " << (two_threads ? (all_same ? "yes" : "no") : "n/a")
+            << " | " << (two_threads ? verdict(all_same) : std::string("not measured")) << " |\n";
+  }
+  else
+    targets << "| time per vertex-iteration spread, memory ratio | not measured (no --scaling) | not measured |\n";
+  if(compared_vertices > 0 && td_jet > 0)
+    targets << "\n(TD + jet projection on " << compared_vertices << " vertices: " << format("%.2f", td_jet / td1)
+            << "x the time of TD alone.)\n";
+  targets << "\n";
+  emit(targets.str(), out_dir, "targets.md");
   return 0;
 }
