@@ -185,6 +185,16 @@ std::string load_average()
   return text;
 }
 
+std::string one_minute_load()
+{
+  std::ifstream f("/proc/loadavg");
+  double a = 0;
+  if(!(f >> a)) return "unknown";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", a);
+  return text;
+}
+
 std::string format(const char* fmt, double value)
 {
   char text[64];
@@ -236,6 +246,7 @@ struct Scaling_row
   Scaling_call td[2]; // 1 thread, 2 threads
   int same_result = -1; // 1 / 0, -1 when the 2-thread run is not built
   double child_peak_resident = 0;
+  double load_after = -1; // 1-minute load average when the child ended
 };
 
 Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passes, Mesh& result)
@@ -405,12 +416,13 @@ int main(int argc, char** argv)
       std::cout << "  " << s << " subdivisions: " << std::size_t(row.vertices) << " vertices, TD 1 thread "
                 << format("%.3f", row.td[0].seconds) << " s, 2 threads " << format("%.3f", row.td[1].seconds)
                 << " s, load average " << load_average() << std::endl;
+      std::ifstream("/proc/loadavg") >> row.load_after;
       scaling.push_back(row);
     }
   }
 
   // --- side by side
-  struct Row { std::string name; double seconds; };
+  struct Row { std::string name; double seconds; std::string load; };
   std::vector<Row> rows;
   double td_setup = -1, jet_setup = -1, td_jet = -1;
   std::size_t jet_fallbacks = 0;
@@ -442,7 +454,8 @@ int main(int argc, char** argv)
     };
     auto run = [&](const std::string& name, const std::function<void(Mesh&)>& smooth) {
       Mesh m = base;
-      rows.push_back({name, seconds_of([&] { smooth(m); })});
+      rows.push_back({name, seconds_of([&] { smooth(m); }), ""});
+      rows.back().load = one_minute_load();
       report_row();
     };
 
@@ -519,7 +532,9 @@ int main(int argc, char** argv)
                           smoother.initialize(OpenMesh::Smoother::SmootherT<OM>::Tangential,
                                               OpenMesh::Smoother::SmootherT<OM>::C0);
                           smoother.smooth(passes);
-                        })});
+                        }),
+                        ""});
+        rows.back().load = one_minute_load();
         report_row();
       }
 #endif
@@ -529,13 +544,14 @@ int main(int argc, char** argv)
     std::ostringstream table;
     table << "Side by side: " << subdivisions << " Loop subdivisions, " << num_vertices(base) << " vertices, "
           << num_faces(base) << " faces, " << passes << " passes, each smoother on its own copy.\n\n"
-          << "| smoother | seconds | M vertex-iterations/s | ns per vertex-iteration | TD (1 thread) time / this time |\n"
-          << "|---|---:|---:|---:|---:|\n";
+          << "| smoother | seconds | M vertex-iterations/s | ns per vertex-iteration | TD (1 thread) time / this time | "
+             "load average (1 min) after |\n"
+          << "|---|---:|---:|---:|---:|---:|\n";
     for(const Row& r : rows)
       table << "| " << r.name << " | " << format("%.3f", r.seconds) << " | "
             << format("%.2f", vertex_iterations / r.seconds / 1e6) << " | "
             << format("%.0f", r.seconds / vertex_iterations * 1e9) << " | "
-            << format("%.2f", rows.front().seconds / r.seconds) << " |\n";
+            << format("%.2f", rows.front().seconds / r.seconds) << " | " << r.load << " |\n";
     table << "\nSet-up of a TD call (a call with 0 passes: working copy, reference normals, colouring, write-back): "
           << format("%.3f", td_setup) << " s, so about " << format("%.3f", (rows.front().seconds - td_setup) / passes)
           << " s per pass.\n";
@@ -558,8 +574,8 @@ int main(int argc, char** argv)
           << " passes, every size in a fresh child process; the time of a call is the fastest of `runs` calls "
              "(repeated on fresh copies until about 1 s was measured).\n\n"
           << "| subdivisions | vertices | faces | TD 1 thread s | runs | ns per vertex-iteration | TD 2 threads s | runs | "
-             "ns per vertex-iteration | 2 threads speed-up | same result |\n"
-          << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+             "ns per vertex-iteration | 2 threads speed-up | same result | load average (1 min) after |\n"
+          << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
     for(const Scaling_row& r : scaling)
     {
       const double vi = r.vertices * passes;
@@ -569,10 +585,10 @@ int main(int argc, char** argv)
       if(r.same_result >= 0)
         table << format("%.3f", r.td[1].seconds) << " | " << r.td[1].runs << " | "
               << format("%.0f", r.td[1].seconds / vi * 1e9) << " | "
-              << format("%.2f", r.td[0].seconds / r.td[1].seconds) << " | " << (r.same_result ? "yes" : "**no**")
-              << " |\n";
+              << format("%.2f", r.td[0].seconds / r.td[1].seconds) << " | " << (r.same_result ? "yes" : "**no**");
       else
-        table << "n/a | n/a | n/a | n/a | no TBB |\n";
+        table << "n/a | n/a | n/a | n/a | no TBB";
+      table << " | " << format("%.2f", r.load_after) << " |\n";
     }
     table << "\nMemory (MiB) of the same runs (the first call of each). \"mesh\": heap growth while reading and "
              "subdividing (live operator-new bytes, capacity included); \"mesh RSS\": resident-set growth for the same "
