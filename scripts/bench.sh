@@ -9,9 +9,12 @@
 # process). Prints the result as one Markdown block, ready to paste into
 # benchmark/RESULTS.md.
 #
-#   scripts/bench.sh [--no-deps] [--subdivisions S] [--scaling A..B] [--passes P]
+#   scripts/bench.sh [--no-deps] [--committed] [--subdivisions S] [--scaling A..B] [--passes P]
 #
 #   --no-deps          do not check or install Debian packages
+#   --committed        measure the committed HEAD, not the working tree: `git archive HEAD`
+#                      is unpacked into BUILD_DIR/source and built from there (for a
+#                      working tree that holds other people's uncommitted changes)
 #   --subdivisions S   size of the side-by-side comparison (default 3: 828,673 vertices)
 #   --scaling A..B     sizes of the scaling series (default 0..4: 12,977 to 3.3 M vertices)
 #   --passes P         passes of every smoother (default 5)
@@ -28,12 +31,14 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
+committed=0
 subdivisions=3
 scaling=0..4
 passes=5
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --no-deps) export SMI_SKIP_DEPS=1 ;;
+    --committed) committed=1 ;;
     --subdivisions) subdivisions="${2:?--subdivisions needs a value}"; shift ;;
     --scaling) scaling="${2:?--scaling needs A..B}"; shift ;;
     --passes) passes="${2:?--passes needs a value}"; shift ;;
@@ -54,8 +59,18 @@ OUT_DIR="${OUT_DIR:-out/bench}"
 DEMO_DATA=/usr/share/doc/libcgal-demo/data.tar.gz
 MESH=mannequin-devil.off
 
+SOURCE_DIR="$ROOT"
+if [[ $committed -eq 1 ]]; then
+  SOURCE_DIR="$BUILD_DIR/source"
+  echo "== git archive HEAD into $SOURCE_DIR"
+  rm -rf "$SOURCE_DIR"
+  mkdir -p "$SOURCE_DIR"
+  git -C "$ROOT" archive HEAD | tar -x -C "$SOURCE_DIR"
+  BUILD_DIR="$BUILD_DIR/build"
+fi
+
 echo "== build smoother_comparison (Release, $BUILD_DIR, -j$JOBS)"
-cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSMI_BUILD_BENCHMARKS=ON \
+cmake -S "$SOURCE_DIR" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSMI_BUILD_BENCHMARKS=ON \
       -DSMI_BUILD_TESTS=OFF -DSMI_BUILD_EXAMPLES=OFF -DSMI_BUILD_APPS=OFF >/dev/null
 cmake --build "$BUILD_DIR" --parallel "$JOBS" --target smoother_comparison
 driver="$BUILD_DIR/benchmark/smoother_comparison"
@@ -74,8 +89,11 @@ package_version() {
 commit="unknown commit"
 if c="$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null)"; then
   commit="commit $c"
-  git -C "$ROOT" diff --quiet HEAD -- include benchmark 2>/dev/null ||
+  if [[ $committed -eq 1 ]]; then
+    commit="$commit (built from git archive HEAD)"
+  elif ! git -C "$ROOT" diff --quiet HEAD -- include benchmark 2>/dev/null; then
     commit="$commit with uncommitted changes in include/ or benchmark/"
+  fi
 fi
 cpu="$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null || true)"
 memory="$(awk '/^MemTotal/ { printf "%.1f GiB", $2 / 1048576; exit }' /proc/meminfo 2>/dev/null || true)"
