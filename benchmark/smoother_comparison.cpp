@@ -212,19 +212,20 @@ bool read_and_subdivide(const char* file, unsigned subdivisions, Mesh& mesh)
   return true;
 }
 
-template <typename Smooth>
-void run_td(Mesh& mesh, unsigned threads, const Smooth& smooth)
+// TD with its quality check, P passes, on 1 thread (Sequential_tag) or on
+// `threads` TBB threads (Parallel_tag).
+void run_td(Mesh& mesh, unsigned threads, unsigned passes)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if(threads > 1)
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    smooth(mesh, CGAL::Parallel_tag());
+    SMI::trapezium_drawing<CGAL::Parallel_tag>(mesh, CGAL::parameters::number_of_iterations(passes));
     return;
   }
 #endif
   (void)threads;
-  smooth(mesh, CGAL::Sequential_tag());
+  SMI::trapezium_drawing(mesh, CGAL::parameters::number_of_iterations(passes));
 }
 
 // ---------------------------------------------------------------------------
@@ -258,11 +259,7 @@ Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passe
   const double resident_before = status_bytes("VmRSS:");
   const bool hwm = reset_resident_high_water_mark();
   heap::reset_peak();
-  call.seconds = seconds_of([&] {
-    run_td(result, threads, [&](Mesh& m, auto tag) {
-      SMI::trapezium_drawing<decltype(tag)>(m, CGAL::parameters::number_of_iterations(passes));
-    });
-  });
+  call.seconds = seconds_of([&] { run_td(result, threads, passes); });
   call.extra_heap = double(heap::peak.load()) - heap_before;
   if(hwm) call.extra_resident = status_bytes("VmHWM:") - resident_before;
   call.runs = 1;
@@ -273,11 +270,7 @@ Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passe
   while(total < 1.0 && call.runs < 50)
   {
     Mesh again = mesh;
-    const double t = seconds_of([&] {
-      run_td(again, threads, [&](Mesh& m, auto tag) {
-        SMI::trapezium_drawing<decltype(tag)>(m, CGAL::parameters::number_of_iterations(passes));
-      });
-    });
+    const double t = seconds_of([&] { run_td(again, threads, passes); });
     call.seconds = std::min(call.seconds, t);
     total += t;
     ++call.runs;
@@ -468,11 +461,7 @@ int main(int argc, char** argv)
       std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
     std::cout << std::endl;
 #ifdef CGAL_LINKED_WITH_TBB
-    run("TD, quality check, 2 threads", [&](Mesh& m) {
-      run_td(m, 2, [&](Mesh& mm, auto tag) {
-        SMI::trapezium_drawing<decltype(tag)>(mm, CGAL::parameters::number_of_iterations(passes));
-      });
-    });
+    run("TD, quality check, 2 threads", [&](Mesh& m) { run_td(m, 2, passes); });
 #endif
     {
       // Set-up of a call: a call with 0 passes (working copy, reference normals, colouring, write-back).
