@@ -193,3 +193,44 @@ TEST(Measures, FarPointsFindTheirClosestFootAndDihedralChangeWraps)
   moved.point(d) = Point(0.5, 1, -0.001);
   EXPECT_LT(SMI::shape_change(m, moved).dihedral_angle_degrees.max, 1.0);
 }
+
+// face_normal_map: the qualities are measured along the given directions
+// (normalized), not along the reference normals recomputed from the mesh.
+TEST(Measures, FaceNormalMapGivesTheDirectionsToMeasureAlong)
+{
+  Mesh m;
+  SMI::make_height_field_grid(6, [](double x, double y) { return 0.3 * x * x - 0.2 * y * y * y; }, 0.2, 11, m);
+  const auto fim = get(CGAL::face_index, m);
+  std::vector<Vector> reference(num_faces(m));
+  SMI::reference_face_normals(m, boost::make_iterator_property_map(reference.begin(), fim));
+  std::vector<double> by_default(num_faces(m)), along(num_faces(m));
+  SMI::face_signed_qualities(m, boost::make_iterator_property_map(by_default.begin(), fim));
+
+  // The references themselves, scaled: the same values (the directions are normalized).
+  std::vector<Vector> given(reference);
+  for(Vector& n : given) n = 7.5 * n;
+  auto given_map = boost::make_iterator_property_map(given.begin(), fim);
+  SMI::face_signed_qualities(m, boost::make_iterator_property_map(along.begin(), fim), params::face_normal_map(given_map));
+  for(std::size_t i = 0; i < along.size(); ++i) EXPECT_NEAR(along[i], by_default[i], 1e-12) << "face " << i;
+
+  // Three faces measured along their reversed reference: exactly they read negative, with the opposite value.
+  const std::size_t flipped[3] = {0, 7, num_faces(m) - 1};
+  for(std::size_t i : flipped) given[i] = -given[i];
+  SMI::face_signed_qualities(m, boost::make_iterator_property_map(along.begin(), fim), params::face_normal_map(given_map));
+  std::size_t negative = 0;
+  for(std::size_t i = 0; i < along.size(); ++i)
+  {
+    const bool is_flipped = i == flipped[0] || i == flipped[1] || i == flipped[2];
+    ASSERT_GT(by_default[i], 0) << "face " << i;
+    EXPECT_NEAR(along[i], is_flipped ? -by_default[i] : by_default[i], 1e-12) << "face " << i;
+    negative += along[i] < 0;
+  }
+  EXPECT_EQ(negative, 3u);
+
+  const SMI::Quality_statistics s0 = SMI::quality_statistics(m);
+  const SMI::Quality_statistics s = SMI::quality_statistics(m, params::face_normal_map(given_map));
+  EXPECT_EQ(s0.inverted_faces, 0u);
+  EXPECT_EQ(s.inverted_faces, 3u);
+  EXPECT_EQ(s.histogram_count[0], 3u);
+  EXPECT_NEAR(s.min_quality, -(std::max)({by_default[0], by_default[7], by_default[num_faces(m) - 1]}), 1e-12);
+}

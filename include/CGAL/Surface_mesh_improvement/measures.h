@@ -56,8 +56,30 @@ inline std::size_t quality_bin(double q)
 /*!
  * \ingroup PkgSurfaceMeshImprovementMeasures
  * the signed quality statistics of `pmesh`: every face measured with
- * `face_signed_qualities()` (the same reference normals as the smoothers).
- * The named parameters are those of `reference_face_normals()`.
+ * `face_signed_qualities()` (the same reference normals as the smoothers,
+ * unless `face_normal_map` gives others).
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{face_normal_map}
+ *     \cgalParamDescription{a property map associating to each face the direction along which its signed quality is
+ *                           measured (non-null, normalized internally), for instance the reference normals of
+ *                           `reference_face_normals()` computed on the mesh before smoothing: the frame of the quality
+ *                           check, in which a smoother never inverts a valid face}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor` as key
+ *                    type and the kernel's `Vector_3` as value type}
+ *     \cgalParamDefault{the reference normals of `reference_face_normals()`, computed from `pmesh` as it is}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class, a model of `Kernel`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face a unique index}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
  */
 template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Quality_statistics quality_statistics(const PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())

@@ -124,12 +124,34 @@ bool reference_face_normals(const PolygonMesh& pmesh, FaceNormalMap normals,
  *
  * computes the signed quality of every face of `pmesh` (triangles with
  * `triangle_signed_quality()`, quadrilaterals with `quad_signed_quality()`),
- * along the reference normals of `reference_face_normals()`.
+ * along the reference normals of `reference_face_normals()`, or along the
+ * directions of `face_normal_map` when it is given.
  *
  * @tparam FaceQualityMap a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor`
  *         as key type and `double` as value type
  *
- * The named parameters are those of `reference_face_normals()`.
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{face_normal_map}
+ *     \cgalParamDescription{a property map associating to each face the direction it must face, along which its
+ *                           signed quality is measured: for instance the reference normals of
+ *                           `reference_face_normals()` computed once on the mesh before smoothing, to measure a result
+ *                           in the frame of the quality check of the smoothers (which keeps the reference normals of
+ *                           its input). Each value must be a non-null vector; it is normalized internally.}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor` as key
+ *                    type and the kernel's `Vector_3` as value type}
+ *     \cgalParamDefault{the reference normals of `reference_face_normals()`, computed from `pmesh` as it is}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class, a model of `Kernel`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face a unique index}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
  *
  * @throws std::invalid_argument naming the first face that is neither a triangle nor a quadrilateral.
  */
@@ -142,10 +164,19 @@ void face_signed_qualities(const PolygonMesh& pmesh, FaceQualityMap qualities,
   auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, pmesh));
   auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
   internal::check_face_degrees(faces(pmesh), pmesh, fim);
-  const internal::Reference_normals reference = internal::compute_reference_normals(pmesh, vpm, fim);
   const internal::Mesh_access<PolygonMesh, decltype(vpm)> access(pmesh, vpm);
-  for(auto f : faces(pmesh))
-    put(qualities, f, access.signed_quality(f, reference.normal_of_face[get(fim, f)]));
+  if constexpr(parameters::is_default_parameter<CGAL_NP_CLASS, internal_np::face_normal_t>::value)
+  {
+    const internal::Reference_normals reference = internal::compute_reference_normals(pmesh, vpm, fim);
+    for(auto f : faces(pmesh))
+      put(qualities, f, access.signed_quality(f, reference.normal_of_face[get(fim, f)]));
+  }
+  else
+  {
+    const auto normals = get_parameter(np, internal_np::face_normal);
+    for(auto f : faces(pmesh))
+      put(qualities, f, access.signed_quality(f, internal::normalized(internal::vector_to_vec3(get(normals, f)))));
+  }
 }
 
 } // namespace Surface_mesh_improvement
