@@ -137,6 +137,58 @@ TEST(EngineOptions, FeatureVerticesSlideAlongTheirCurve)
   EXPECT_LT(lowest, 1.0);
 }
 
+TEST(EngineOptions, CreaseAnglesChangeByLessThanTheirBound)
+{
+  // A curved roof: the ridge y = 0 rises along x and both sides bend, so TD's
+  // moves next to the ridge are not in the plane of the faces they share with
+  // it, and tilt them unless the crease bound refuses that.
+  auto height = [](double x, double y) { return (1.0 - std::abs(y)) * (1.0 + 0.8 * x * x) + 0.6 * y * y; };
+  Mesh m;
+  SMI::make_height_field_grid(20, height, 0.0, 1, m);
+  SMI::Portable_random random(11);
+  for(auto v : vertices(m))
+  {
+    if(m.is_border(v)) continue;
+    const Point p = m.point(v);
+    const double x = p.x() + 0.35 * 0.1 * random.uniform(-1, 1);
+    const double y = p.y() == 0 ? 0.0 : p.y() + 0.35 * 0.1 * random.uniform(-1, 1);
+    m.point(v) = Point(x, y, height(x, y));
+  }
+  auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  for(auto e : edges(m))
+    feature[e] = m.point(source(e, m)).y() == 0 && m.point(target(e, m)).y() == 0;
+  const Mesh input = m;
+  auto largest_crease_change = [&](const Mesh& result) {
+    const auto before = SMI::internal::discrete_geometry(input, get(CGAL::vertex_point, input));
+    const auto after = SMI::internal::discrete_geometry(result, get(CGAL::vertex_point, result));
+    double largest = 0;
+    std::size_t i = 0;
+    for(auto e : edges(result))
+    {
+      if(feature[e] && !result.is_border(e))
+        largest = std::max(largest, std::abs(after.dihedral_angle[i] - before.dihedral_angle[i]));
+      ++i;
+    }
+    return largest * 180.0 / M_PI; // degrees
+  };
+  const double mean_before = SMI::quality_statistics(input).mean_quality;
+
+  SMI::trapezium_drawing(m, params::number_of_iterations(5).edge_is_constrained_map(feature));
+  EXPECT_LE(largest_crease_change(m), 1.0 + 1e-9); // degrees: the default bound
+  EXPECT_GT(SMI::quality_statistics(m).mean_quality, mean_before);
+
+  Mesh tighter = input;
+  SMI::trapezium_drawing(tighter, SMI::parameters::maximum_crease_change(
+                                    0.25, params::number_of_iterations(5).edge_is_constrained_map(feature)));
+  EXPECT_LE(largest_crease_change(tighter), 0.25 + 1e-9);
+
+  // Without the bound the crease's faces tilt by more: the bound is what holds them.
+  Mesh unbounded = input;
+  SMI::trapezium_drawing(unbounded, SMI::parameters::maximum_crease_change(
+                                      HUGE_VAL, params::number_of_iterations(5).edge_is_constrained_map(feature)));
+  EXPECT_GT(largest_crease_change(unbounded), 1.0);
+}
+
 TEST(EngineOptions, BorderSlidesWhenAskedAndCornersStay)
 {
   Mesh m;

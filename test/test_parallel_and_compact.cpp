@@ -51,7 +51,7 @@ void plain_td(Mesh& m, const std::vector<vertex_descriptor>& order, std::size_t 
         const double q = access.signed_quality(star[k], reference[std::size_t(star[k])]);
         old_min = std::min(old_min, before[k]);
         new_min = std::min(new_min, q);
-        if(before[k] > 0 && !(q > 0)) ok = false;
+        if(before[k] > 0 && !(q > std::min(before[k], 1e-12))) ok = false; // the engine's margin against flat faces
       }
       if(!(ok && new_min > old_min)) m.point(v) = Point(old.x, old.y, old.z);
     }
@@ -124,6 +124,35 @@ TEST(CompactEngine, ParallelRunsGiveTheSequentialResult)
     const auto parallel_report = SMI::trapezium_drawing<CGAL::Parallel_tag>(parallel, params::number_of_iterations(3));
     EXPECT_EQ(positions(parallel), positions(sequential)) << threads << " threads";
     EXPECT_EQ(parallel_report.moved_vertices_per_pass, report.moved_vertices_per_pass);
+  }
+}
+
+TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
+{
+  // The crease check reads the corners of both faces of a feature edge, beyond
+  // the ring: the colour classes keep those apart too.
+  Mesh base;
+  SMI::make_jittered_sphere(4, 1, 0.6, 9, base);
+  auto feature = base.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  std::size_t marked = 0;
+  for(auto e : edges(base))
+  {
+    const double za = base.point(source(e, base)).z(), zb = base.point(target(e, base)).z();
+    feature[e] = std::abs(za) < 0.3 && std::abs(zb) < 0.3 && (std::size_t(e) % 3 == 0);
+    marked += feature[e];
+  }
+  ASSERT_GT(marked, 10u);
+  const auto np = SMI::parameters::maximum_crease_change(0.5, params::number_of_iterations(3).edge_is_constrained_map(feature));
+  Mesh sequential = base;
+  const auto report = SMI::trapezium_drawing(sequential, np);
+  EXPECT_GT(report.moves_refused_by_bounds, 0u); // the bound is active here
+  for(int threads : {2, 3})
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    Mesh parallel = base;
+    const auto parallel_report = SMI::trapezium_drawing<CGAL::Parallel_tag>(parallel, np);
+    EXPECT_EQ(positions(parallel), positions(sequential)) << threads << " threads";
+    EXPECT_EQ(parallel_report.moves_refused_by_bounds, report.moves_refused_by_bounds);
   }
 }
 #endif

@@ -82,5 +82,6 @@ CGAL_SMI_ADD_NAMED_PARAMETER(maximum_relative_deviation)
 CGAL_SMI_ADD_NAMED_PARAMETER(maximum_normal_change)
 CGAL_SMI_ADD_NAMED_PARAMETER(minimum_quality_gain)
 CGAL_SMI_ADD_NAMED_PARAMETER(slide_border)
+CGAL_SMI_ADD_NAMED_PARAMETER(maximum_crease_change)
 
 #endif // CGAL_SURFACE_MESH_IMPROVEMENT_PARAMETERS_H

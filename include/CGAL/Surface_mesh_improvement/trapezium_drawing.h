@@ -185,6 +185,14 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamType{Boolean}
  *     \cgalParamDefault{`false`}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{maximum_crease_change}
+ *     \cgalParamDescription{(package parameter) a bound, in degrees, on the change of the angle between the two
+ *                           faces of every feature edge (`edge_is_constrained_map`) from the input; a move that would
+ *                           break it is not made. Sliding keeps a crease's vertices on it, this keeps its faces from
+ *                           tilting when the vertices next to it move. `HUGE_VAL` turns it off.}
+ *     \cgalParamType{double}
+ *     \cgalParamDefault{`1` (degree)}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{projection}
  *     \cgalParamDescription{where the candidate of TD is put before the quality check, so that the vertices stay on
  *                           the smooth surface the input approximates, not only near it (plain TD drifts off a

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -49,10 +50,19 @@ struct Engine_settings
   double maximum_normal_change_degrees = HUGE_VAL;
   double minimum_quality_gain = -HUGE_VAL; // per pass, in mean star quality
   bool slide_border = false;
+  double maximum_crease_change_degrees = 1.0; // of the angle between the two faces of every feature edge
 };
 
 // The smallest quality RELAXED acceptance may bring a star down to.
 constexpr double relaxed_quality_floor = 0.1;
+
+// A positive face must stay above this quality (or above its own, if lower)
+// to count as still positive. Without the margin a move could leave a corner
+// triangle flat to the last bit (seen: quality 7.6e-18, the fuzzer's find),
+// positive for the engine and zero or negative once measured again along a
+// normal rounded differently. Quality is scale-free, so the margin is absolute,
+// and far above the rounding of the measure (about 1e-16).
+constexpr double positive_quality_margin = 1e-12;
 
 // A vertex of a feature curve (or of the border, when it slides) where the
 // curve turns by more than 45 degrees is a corner of the curve, and stays.
@@ -82,8 +92,11 @@ constexpr std::size_t callback_block_size = 16384;
 // of its class touches (its own position, and the positions of its neighbours,
 // which are of other classes), so a class can be moved concurrently with the
 // same result as one by one. Greedy, in slot order: deterministic.
+// `also_apart[slot]` (may be empty) lists more vertex indices the vertex of
+// `slot` must not share a class with: those its checks read beyond its ring.
 template <class Compact>
-std::vector<std::vector<std::uint32_t>> colour_classes(const Compact& cm)
+std::vector<std::vector<std::uint32_t>> colour_classes(const Compact& cm,
+                                                       const std::vector<std::vector<std::uint32_t>>& also_apart = {})
 {
   const std::size_t n = cm.number_of_free_vertices();
   std::vector<std::uint32_t> colour(n, 0);
@@ -92,11 +105,13 @@ std::vector<std::vector<std::uint32_t>> colour_classes(const Compact& cm)
   for(std::size_t slot = 0; slot < n; ++slot)
   {
     used.assign(classes.size() + 1, 0);
-    for(std::uint32_t w : cm.ring(slot))
-    {
+    auto avoid = [&](std::uint32_t w) {
       const std::uint32_t other = cm.slot_of_index(w);
       if(other != Compact::no_slot && other < slot) used[colour[other]] = 1;
-    }
+    };
+    for(std::uint32_t w : cm.ring(slot)) avoid(w);
+    if(!also_apart.empty())
+      for(std::uint32_t w : also_apart[slot]) avoid(w);
     std::uint32_t c = 0;
     while(used[c]) ++c;
     colour[slot] = c;
@@ -247,6 +262,67 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return true;
   };
 
+  // Creases: the angle between the two faces of every feature edge may change
+  // by at most maximum_crease_change_degrees from the input. It depends on the
+  // corners of both faces, so a vertex checks the feature edges of its star
+  // faces, and the corners of the other face (beyond its ring) are kept out of
+  // its colour class and watched for moves, like its ring.
+  struct Crease
+  {
+    std::uint32_t face[2];
+    double input_angle;
+  };
+  std::vector<Crease> creases;
+  std::vector<std::vector<std::uint32_t>> creases_of; // per slot, indices into `creases`; empty when none
+  std::vector<std::vector<std::uint32_t>> beyond_ring; // per slot, what the crease check reads outside the ring
+  auto angle_between_faces = [&](const Crease& c) {
+    const Vec3 a = normalized(cm.vector_area_of(c.face[0])), b = normalized(cm.vector_area_of(c.face[1]));
+    return std::atan2(length(cross(a, b)), dot(a, b));
+  };
+  const double max_crease_change = settings.maximum_crease_change_degrees * M_PI / 180.0;
+  if(settings.maximum_crease_change_degrees < HUGE_VAL)
+  {
+    for(auto e : edges(pmesh))
+    {
+      if(!get(is_feature, e)) continue;
+      const halfedge_descriptor h = halfedge(e, pmesh);
+      if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh)) continue;
+      const Crease c{{std::uint32_t(get(fim, face(h, pmesh))), std::uint32_t(get(fim, face(opposite(h, pmesh), pmesh)))}, 0.};
+      boost::container::small_vector<std::uint32_t, 8> corners;
+      for(int side = 0; side < 2; ++side)
+        for(std::uint32_t w : cm.corners_of(c.face[side]))
+          if(std::find(corners.begin(), corners.end(), w) == corners.end()) corners.push_back(w);
+      bool any_free = false;
+      for(std::uint32_t w : corners) any_free = any_free || cm.slot_of_index(w) != Compact::no_slot;
+      if(!any_free) continue;
+      if(creases_of.empty())
+      {
+        creases_of.resize(n_free);
+        beyond_ring.resize(n_free);
+      }
+      creases.push_back(c);
+      creases.back().input_angle = angle_between_faces(c);
+      for(std::uint32_t w : corners)
+      {
+        const std::uint32_t slot = cm.slot_of_index(w);
+        if(slot == Compact::no_slot) continue;
+        creases_of[slot].push_back(std::uint32_t(creases.size() - 1));
+        const Index_span ring = cm.ring(slot);
+        for(std::uint32_t x : corners)
+          if(x != w && std::find(ring.begin(), ring.end(), x) == ring.end() &&
+             std::find(beyond_ring[slot].begin(), beyond_ring[slot].end(), x) == beyond_ring[slot].end())
+            beyond_ring[slot].push_back(x);
+      }
+    }
+  }
+  // Whether the creases next to the vertex of `slot`, at its working position, keep their angles.
+  auto keeps_creases = [&](std::size_t slot) {
+    if(creases_of.empty()) return true;
+    for(std::uint32_t i : creases_of[slot])
+      if(!(std::abs(angle_between_faces(creases[i]) - creases[i].input_angle) <= max_crease_change)) return false;
+    return true;
+  };
+
   // The signed quality of every star face, kept up to date as vertices move:
   // a visit then only measures its star at the candidate position.
   std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, 0.);
@@ -270,7 +346,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   };
   if(settings.use_safety_constraints) report.mean_star_quality.push_back(mean_star_quality());
 
-  const std::vector<std::vector<std::uint32_t>> classes = colour_classes(cm);
+  const std::vector<std::vector<std::uint32_t>> classes = colour_classes(cm, beyond_ring);
   std::vector<char> moved_ever(n_free, 0);
 
   // Settled vertices. A visit reads only the vertex's patch (its position, its
@@ -293,6 +369,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   auto ring_moved_since = [&](std::uint32_t slot, std::uint32_t since) {
     for(std::uint32_t w : cm.ring(slot))
       if(moved_at[w] > since) return true;
+    if(!beyond_ring.empty())
+      for(std::uint32_t w : beyond_ring[slot])
+        if(moved_at[w] > since) return true;
     return false;
   };
   // The normal bound reads the stars of the neighbours, two rings out: beyond
@@ -329,7 +408,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       new_sum += q;
       decision.new_min_quality = (std::min)(decision.new_min_quality, q);
       // The first face that fails settles it.
-      if(old_q > 0 && !(q > 0)) return false; // a positive face never becomes non-positive
+      // A positive face never becomes non-positive, nor numerically flat.
+      if(old_q > 0 && !(q > (std::min)(old_q, positive_quality_margin))) return false;
       if(strict ? !(q > floor) : !(q >= floor)) return false;
     }
     return strict || new_sum > old_sum;
@@ -391,7 +471,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         const Vec3 tried = attempt == 0 ? target : decision.old_position + step * fraction;
         cm.set_point(self, tried);
         if(patch) patch[0] = tried;
-        if((bound_deviation || bound_normals) && !within_bounds(slot))
+        if(((bound_deviation || bound_normals) && !within_bounds(slot)) || !keeps_creases(slot))
         {
           ++bounded;
           continue;

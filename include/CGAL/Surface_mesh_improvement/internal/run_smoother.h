@@ -88,6 +88,8 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
     choose_parameter(get_parameter(np, smi_np::maximum_normal_change_t()), HUGE_VAL);
   settings.minimum_quality_gain = choose_parameter(get_parameter(np, smi_np::minimum_quality_gain_t()), -HUGE_VAL);
   settings.slide_border = choose_parameter(get_parameter(np, smi_np::slide_border_t()), false);
+  settings.maximum_crease_change_degrees =
+    choose_parameter(get_parameter(np, smi_np::maximum_crease_change_t()), 1.0);
 
   return move_nodes(vertex_range, pmesh, vpm, is_constrained, is_feature, vim, fim, gt, rule, settings);
 }
