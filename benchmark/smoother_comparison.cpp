@@ -1,18 +1,20 @@
 // Speed and memory of TD against the other smoothers a CGAL user can call
 // (issue 6). Usage:
 //   smoother_comparison MESH [--subdivisions S] [--passes P] [--only td]
-//                       [--scaling A..B] [--no-comparison] [--out DIR]
+//                       [--repeats N] [--scaling A..B] [--no-comparison] [--out DIR]
 //
 // Side-by-side comparison (unless --no-comparison): MESH is subdivided S times
 // with Loop's scheme (default 3), then each smoother runs P passes (default 5)
-// on its own copy of the mesh, in this process. Prints vertex-iterations per
+// on its own copy of the mesh, in this process, N times (default 3; the jet
+// row once), and the fastest run counts. Prints vertex-iterations per
 // second and the ratio to single-threaded TD; the set-up of a TD call (a call
 // with 0 passes) with and without the jet projection; the peak resident memory.
 //
 // Scaling series (--scaling A..B, e.g. 0..4): for every S in A..B, a fresh
 // child process reads MESH, subdivides it S times and runs TD on 1 and on 2
-// threads (each on its own copy of the mesh). It measures the time per
-// vertex-iteration and memory in two ways:
+// threads (each on its own copy of the mesh), at least N times and until about
+// 1 s was measured, keeping the fastest. It measures the time per
+// vertex-iteration and memory (of the first call) in two ways:
 //   - heap: this driver replaces operator new/delete and counts the bytes
 //     live in the heap (malloc_usable_size of every block). The mesh's memory
 //     is the growth of the live bytes from before reading MESH to after the
@@ -250,7 +252,7 @@ struct Scaling_row
   double load_after = -1; // 1-minute load average when the child ended
 };
 
-Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passes, Mesh& result)
+Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passes, unsigned repeats, Mesh& result)
 {
   result = mesh;
   Scaling_call call;
@@ -263,11 +265,11 @@ Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passe
   call.extra_heap = double(heap::peak.load()) - heap_before;
   if(hwm) call.extra_resident = status_bytes("VmHWM:") - resident_before;
   call.runs = 1;
-  // Small meshes take milliseconds: repeat the call (on fresh copies) until about a second
-  // has been measured, and keep the fastest, so that a busy moment of a shared machine
+  // Repeat the call (on fresh copies) at least `repeats` times and until about a second
+  // has been measured (small meshes take milliseconds), and keep the fastest, so that a busy moment of a shared machine
   // weighs less.
   double total = call.seconds;
-  while(total < 1.0 && call.runs < 50)
+  while((total < 1.0 || call.runs < int(repeats)) && call.runs < 50)
   {
     Mesh again = mesh;
     const double t = seconds_of([&] { run_td(again, threads, passes); });
@@ -278,7 +280,7 @@ Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passe
   return call;
 }
 
-Scaling_row scaling_child(const char* file, unsigned subdivisions, unsigned passes)
+Scaling_row scaling_child(const char* file, unsigned subdivisions, unsigned passes, unsigned repeats)
 {
   Scaling_row row;
   row.subdivisions = subdivisions;
@@ -295,9 +297,9 @@ Scaling_row scaling_child(const char* file, unsigned subdivisions, unsigned pass
   row.faces = double(num_faces(mesh));
 
   Mesh one_thread, two_threads;
-  row.td[0] = measured_td_call(mesh, 1, passes, one_thread);
+  row.td[0] = measured_td_call(mesh, 1, passes, repeats, one_thread);
 #ifdef CGAL_LINKED_WITH_TBB
-  row.td[1] = measured_td_call(mesh, 2, passes, two_threads);
+  row.td[1] = measured_td_call(mesh, 2, passes, repeats, two_threads);
   row.same_result = 1;
   for(auto v : vertices(mesh))
     if(one_thread.point(v) != two_threads.point(v)) { row.same_result = 0; break; }
@@ -307,7 +309,7 @@ Scaling_row scaling_child(const char* file, unsigned subdivisions, unsigned pass
   return row;
 }
 
-bool run_scaling_size(const char* file, unsigned subdivisions, unsigned passes, Scaling_row& row)
+bool run_scaling_size(const char* file, unsigned subdivisions, unsigned passes, unsigned repeats, Scaling_row& row)
 {
   int channel[2];
   if(pipe(channel) != 0) return false;
@@ -317,7 +319,7 @@ bool run_scaling_size(const char* file, unsigned subdivisions, unsigned passes, 
   if(child == 0)
   {
     close(channel[0]);
-    const Scaling_row measured = scaling_child(file, subdivisions, passes);
+    const Scaling_row measured = scaling_child(file, subdivisions, passes, repeats);
     const ssize_t written = write(channel[1], &measured, sizeof measured);
     _exit(written == ssize_t(sizeof measured) && measured.ok ? 0 : 1);
   }
@@ -351,13 +353,13 @@ int main(int argc, char** argv)
 {
   const char* usage =
     "usage: smoother_comparison MESH [--subdivisions S] [--passes P] [--only td]\n"
-    "                           [--scaling A..B] [--no-comparison] [--out DIR]\n";
+    "                           [--repeats N] [--scaling A..B] [--no-comparison] [--out DIR]\n";
   if(argc < 2 || argv[1][0] == '-')
   {
     std::cerr << usage;
     return 1;
   }
-  unsigned subdivisions = 3, passes = 5;
+  unsigned subdivisions = 3, passes = 5, repeats = 3;
   int scaling_first = -1, scaling_last = -1;
   bool only_td = false, comparison = true;
   std::string out_dir;
@@ -367,6 +369,7 @@ int main(int argc, char** argv)
     if(!std::strcmp(argv[i], "--subdivisions") && has_value) subdivisions = unsigned(std::atoi(argv[++i]));
     else if(!std::strcmp(argv[i], "--passes") && has_value) passes = unsigned(std::atoi(argv[++i]));
     else if(!std::strcmp(argv[i], "--only") && has_value) only_td = std::string(argv[++i]) == "td";
+    else if(!std::strcmp(argv[i], "--repeats") && has_value) repeats = unsigned(std::max(1, std::atoi(argv[++i])));
     else if(!std::strcmp(argv[i], "--no-comparison")) comparison = false;
     else if(!std::strcmp(argv[i], "--out") && has_value) out_dir = argv[++i];
     else if(!std::strcmp(argv[i], "--scaling") && has_value)
@@ -401,7 +404,7 @@ int main(int argc, char** argv)
     for(int s = scaling_first; s <= scaling_last; ++s)
     {
       Scaling_row row;
-      if(!run_scaling_size(argv[1], unsigned(s), passes, row))
+      if(!run_scaling_size(argv[1], unsigned(s), passes, repeats, row))
       {
         std::cerr << "smoother_comparison: the scaling run with " << s << " subdivisions failed\n";
         return 2;
@@ -415,7 +418,7 @@ int main(int argc, char** argv)
   }
 
   // --- side by side
-  struct Row { std::string name; double seconds; std::string load; };
+  struct Row { std::string name; double seconds; std::string load; unsigned runs; };
   std::vector<Row> rows;
   double td_setup = -1, jet_setup = -1, td_jet = -1;
   std::size_t jet_fallbacks = 0;
@@ -441,66 +444,74 @@ int main(int argc, char** argv)
               << "memory after building the mesh: " << format("%.1f", peak_resident_mib()) << " MiB peak resident\n";
 
     auto report_row = [&] {
-      std::cout << "  " << rows.back().name << ": " << format("%.3f", rows.back().seconds) << " s, "
-                << format("%.2f", vertex_iterations / rows.back().seconds / 1e6) << " M vertex-iterations/s, peak "
-                << format("%.1f", peak_resident_mib()) << " MiB, load average " << load_average() << std::endl;
+      std::cout << "  " << rows.back().name << ": " << format("%.3f", rows.back().seconds) << " s (fastest of "
+                << rows.back().runs << "), " << format("%.2f", vertex_iterations / rows.back().seconds / 1e6)
+                << " M vertex-iterations/s, peak " << format("%.1f", peak_resident_mib()) << " MiB, load average "
+                << load_average() << std::endl;
     };
-    auto run = [&](const std::string& name, const std::function<void(Mesh&)>& smooth) {
-      Mesh m = base;
-      rows.push_back({name, seconds_of([&] { smooth(m); }), ""});
-      rows.back().load = one_minute_load();
+    // `once` prepares its own input (not timed) and returns the seconds of one run.
+    auto run = [&](const std::string& name, unsigned times, const std::function<double()>& once) {
+      double best = 1e300;
+      for(unsigned r = 0; r < times; ++r) best = std::min(best, once());
+      rows.push_back({name, best, one_minute_load(), times});
       report_row();
+    };
+    auto on_copy = [&](std::function<void(Mesh&)> smooth) -> std::function<double()> {
+      return [&base, smooth] {
+        Mesh m = base;
+        return seconds_of([&] { smooth(m); });
+      };
     };
 
     SMI::Improvement_report td_report;
-    run("TD, quality check, 1 thread", [&](Mesh& m) {
-      td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
-    });
+    run("TD, quality check, 1 thread", repeats, on_copy([&](Mesh& m) {
+          td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
+        }));
     std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
     for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
       std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
     std::cout << std::endl;
 #ifdef CGAL_LINKED_WITH_TBB
-    run("TD, quality check, 2 threads", [&](Mesh& m) { run_td(m, 2, passes); });
+    run("TD, quality check, 2 threads", repeats, on_copy([&](Mesh& m) { run_td(m, 2, passes); }));
 #endif
-    {
-      // Set-up of a call: a call with 0 passes (working copy, reference normals, colouring, write-back).
-      Mesh m = base;
-      td_setup = seconds_of([&] { SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(0)); });
-      std::cout << "  TD set-up of a call (0 passes): " << format("%.3f", td_setup) << " s" << std::endl;
-    }
+    // Set-up of a call: a call with 0 passes (working copy, reference normals, colouring, write-back).
+    td_setup = 1e300;
+    for(unsigned r = 0; r < repeats; ++r)
+      td_setup = std::min(td_setup, on_copy([](Mesh& m) {
+                            SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(0));
+                          })());
+    std::cout << "  TD set-up of a call (0 passes, fastest of " << repeats << "): " << format("%.3f", td_setup) << " s"
+              << std::endl;
 #ifdef CGAL_EIGEN3_ENABLED
-    {
-      Mesh m = base;
-      jet_setup = seconds_of([&] {
-        SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(0));
-      });
-      std::cout << "  TD + jet set-up of a call (0 passes, jet fits included): " << format("%.3f", jet_setup) << " s"
-                << std::endl;
-    }
+    // The jet fits take about a minute on the default size: once each.
+    jet_setup = on_copy([](Mesh& m) {
+      SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(0));
+    })();
+    std::cout << "  TD + jet set-up of a call (0 passes, jet fits included): " << format("%.3f", jet_setup) << " s"
+              << std::endl;
     {
       SMI::Improvement_report jet_report;
-      run("TD + jet projection, 1 thread", [&](Mesh& m) {
-        jet_report = SMI::trapezium_drawing(
-          m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(passes));
-      });
+      run("TD + jet projection, 1 thread", 1, on_copy([&](Mesh& m) {
+            jet_report = SMI::trapezium_drawing(
+              m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(passes));
+          }));
       td_jet = rows.back().seconds;
       jet_fallbacks = jet_report.number_of_projection_fallbacks;
     }
 #endif
     if(!only_td)
     {
-      run("Laplacian (this package), 1 thread", [&](Mesh& m) {
-        SMI::laplacian_smoothing(m, CGAL::parameters::number_of_iterations(passes));
-      });
-      run("CGAL tangential_relaxation", [&](Mesh& m) {
-        PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(passes));
-      });
-      run("CGAL angle_and_area_smoothing (defaults)", [&](Mesh& m) {
-        PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(passes));
-      });
+      run("Laplacian (this package), 1 thread", repeats, on_copy([&](Mesh& m) {
+            SMI::laplacian_smoothing(m, CGAL::parameters::number_of_iterations(passes));
+          }));
+      run("CGAL tangential_relaxation", repeats, on_copy([&](Mesh& m) {
+            PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(passes));
+          }));
+      run("CGAL angle_and_area_smoothing (defaults)", repeats, on_copy([&](Mesh& m) {
+            PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(passes));
+          }));
 #ifdef SMI_WITH_OPENMESH
-      {
+      run("OpenMesh JacobiLaplaceSmootherT (tangential, C0)", repeats, [&] {
         using OM = OpenMesh::TriMesh_ArrayKernelT<>;
         OM om;
         std::vector<OM::VertexHandle> handles;
@@ -516,28 +527,25 @@ int main(int argc, char** argv)
         om.request_vertex_normals();
         om.request_face_normals();
         om.update_normals();
-        rows.push_back({"OpenMesh JacobiLaplaceSmootherT (tangential, C0)", seconds_of([&] {
-                          OpenMesh::Smoother::JacobiLaplaceSmootherT<OM> smoother(om);
-                          smoother.initialize(OpenMesh::Smoother::SmootherT<OM>::Tangential,
-                                              OpenMesh::Smoother::SmootherT<OM>::C0);
-                          smoother.smooth(passes);
-                        }),
-                        ""});
-        rows.back().load = one_minute_load();
-        report_row();
-      }
+        return seconds_of([&] {
+          OpenMesh::Smoother::JacobiLaplaceSmootherT<OM> smoother(om);
+          smoother.initialize(OpenMesh::Smoother::SmootherT<OM>::Tangential, OpenMesh::Smoother::SmootherT<OM>::C0);
+          smoother.smooth(passes);
+        });
+      });
 #endif
     }
     std::cout << "load average at the end of the comparison: " << load_average() << "\n\n";
 
     std::ostringstream table;
     table << "Side by side: " << subdivisions << " Loop subdivisions, " << num_vertices(base) << " vertices, "
-          << num_faces(base) << " faces, " << passes << " passes, each smoother on its own copy.\n\n"
-          << "| smoother | seconds | M vertex-iterations/s | ns per vertex-iteration | TD (1 thread) time / this time | "
-             "load average (1 min) after |\n"
-          << "|---|---:|---:|---:|---:|---:|\n";
+          << num_faces(base) << " faces, " << passes << " passes, each smoother on its own copy; seconds are the "
+          << "fastest of `runs` runs.\n\n"
+          << "| smoother | seconds | runs | M vertex-iterations/s | ns per vertex-iteration | "
+             "TD (1 thread) time / this time | load average (1 min) after |\n"
+          << "|---|---:|---:|---:|---:|---:|---:|\n";
     for(const Row& r : rows)
-      table << "| " << r.name << " | " << format("%.3f", r.seconds) << " | "
+      table << "| " << r.name << " | " << format("%.3f", r.seconds) << " | " << r.runs << " | "
             << format("%.2f", vertex_iterations / r.seconds / 1e6) << " | "
             << format("%.0f", r.seconds / vertex_iterations * 1e9) << " | "
             << format("%.2f", rows.front().seconds / r.seconds) << " | " << r.load << " |\n";
@@ -561,7 +569,7 @@ int main(int argc, char** argv)
     std::ostringstream table;
     table << "Scaling: TD with the quality check, " << passes
           << " passes, every size in a fresh child process; the time of a call is the fastest of `runs` calls "
-             "(repeated on fresh copies until about 1 s was measured).\n\n"
+             "(at least " << repeats << ", on fresh copies, and until about 1 s was measured).\n\n"
           << "| subdivisions | vertices | faces | TD 1 thread s | runs | ns per vertex-iteration | TD 2 threads s | runs | "
              "ns per vertex-iteration | 2 threads speed-up | same result | load average (1 min) after |\n"
           << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";

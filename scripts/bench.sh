@@ -10,6 +10,7 @@
 # benchmark/RESULTS.md.
 #
 #   scripts/bench.sh [--no-deps] [--committed] [--subdivisions S] [--scaling A..B] [--passes P]
+#                    [--repeats N]
 #
 #   --no-deps          do not check or install Debian packages
 #   --committed        measure the committed HEAD, not the working tree: `git archive HEAD`
@@ -18,12 +19,14 @@
 #   --subdivisions S   size of the side-by-side comparison (default 3: 828,673 vertices)
 #   --scaling A..B     sizes of the scaling series (default 0..4: 12,977 to 3.3 M vertices)
 #   --passes P         passes of every smoother (default 5)
+#   --repeats N        every timing is the fastest of N runs (default 3; the jet row runs once)
 #
 # Writes out/bench/ (env OUT_DIR): data/mannequin-devil.off, machine.md,
 # comparison.md, scaling.md, targets.md, run.log (everything the driver
 # printed) and RESULTS.md (machine + tables + targets, what this script prints
-# at the end). About 5 minutes on an idle 2-core machine; the largest size
-# needs about 2 GiB of memory.
+# at the end). About 6 minutes on a 2-core machine (the jet projection's fits
+# take about 1.5 of them), plus the build; the largest size needs about 2.3 GiB
+# of memory.
 # Environment: BUILD_DIR (default build-bench), JOBS (build jobs, default 2),
 # OUT_DIR, SMI_SKIP_DEPS=1 (as --no-deps).
 set -euo pipefail
@@ -35,6 +38,7 @@ committed=0
 subdivisions=3
 scaling=0..4
 passes=5
+repeats=3
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --no-deps) export SMI_SKIP_DEPS=1 ;;
@@ -42,6 +46,7 @@ while [[ $# -gt 0 ]]; do
     --subdivisions) subdivisions="${2:?--subdivisions needs a value}"; shift ;;
     --scaling) scaling="${2:?--scaling needs A..B}"; shift ;;
     --passes) passes="${2:?--passes needs a value}"; shift ;;
+    --repeats) repeats="${2:?--repeats needs a value}"; shift ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
   esac
@@ -104,7 +109,8 @@ memory="$(awk '/^MemTotal/ { printf "%.1f GiB", $2 / 1048576; exit }' /proc/memi
   echo "run on $(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min)."
 } >"$OUT_DIR/machine.md"
 
-command=("$driver" "$OUT_DIR/data/$MESH" --subdivisions "$subdivisions" --passes "$passes" --scaling "$scaling" --out "$OUT_DIR")
+command=("$driver" "$OUT_DIR/data/$MESH" --subdivisions "$subdivisions" --passes "$passes" --repeats "$repeats"
+         --scaling "$scaling" --out "$OUT_DIR")
 echo "== run: ${command[*]}"
 if ! "${command[@]}" 2>&1 | tee "$OUT_DIR/run.log"; then
   echo "bench.sh: the driver failed (see $OUT_DIR/run.log)" >&2
@@ -112,7 +118,7 @@ if ! "${command[@]}" 2>&1 | tee "$OUT_DIR/run.log"; then
 fi
 
 {
-  echo "Command: \`scripts/bench.sh\` (driver: \`smoother_comparison $MESH --subdivisions $subdivisions --passes $passes --scaling $scaling\`)."
+  echo "Command: \`scripts/bench.sh\` (driver: \`smoother_comparison $MESH --subdivisions $subdivisions --passes $passes --repeats $repeats --scaling $scaling\`)."
   echo
   cat "$OUT_DIR/machine.md"
   echo
