@@ -39,6 +39,13 @@ target_compile_definitions(smi_tests PRIVATE
   SMI_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(smi_tests DISCOVERY_TIMEOUT 60)
 
+# The fuzz target's seed corpus (with the inputs the fuzzer found) replayed in
+# the ordinary build: every invariant the fuzzer checks, on every CI run.
+add_executable(fuzz_corpus_replay fuzz/fuzz_read_smooth.cpp fuzz/replay_corpus.cpp)
+target_include_directories(fuzz_corpus_replay PRIVATE ${PROJECT_SOURCE_DIR}/apps/meshimprove)
+target_link_libraries(fuzz_corpus_replay PRIVATE CGAL::Surface_mesh_improvement)
+add_test(NAME fuzz.corpus_replay COMMAND fuzz_corpus_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+
 # Tests of the command-line tool and of the installed package, each in its own folder.
 if(SMI_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
