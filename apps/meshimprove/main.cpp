@@ -139,7 +139,7 @@ void print_main_help(std::ostream& os)
         "  meshimprove smooth [--method M] [--iterations N] [--threads N] [--quiet] [--in-place]\n"
         "                     [--acceptance A] [--step-halvings N] [--max-deviation R]\n"
         "                     [--max-normal-change D] [--min-gain Q] [--slide-border]\n"
-        "                     [--sharp-angle D] [--project none|tangent|jet]\n"
+        "                     [--sharp-angle D [--max-crease-change D]] [--project none|tangent|jet]\n"
         "                     [--report FILE] [--png FILE.png] IN OUT\n"
         "  meshimprove quality IN [--json]\n"
         "  meshimprove compare ORIGINAL RESULT [--json]\n"
@@ -241,6 +241,9 @@ void print_smooth_help(std::ostream& os)
                         "have normals more than D degrees apart; D in (0, 180]. A vertex on exactly two feature edges "
                         "slides along them as a border vertex does (unless they turn there by more than 45 degrees); a vertex on "
                         "one, or on three or more, stays"},
+    {"--max-crease-change D", "with --sharp-angle: never change the angle between the two faces of a feature edge by "
+                              "more than D degrees from IN; D >= 0, default 1; 'inf' turns the bound off (the faces "
+                              "next to a crease then tilt as their free vertices move)"},
   };
   for(const auto& [option, description] : move_controls)
   {
@@ -291,6 +294,7 @@ void print_smooth_help(std::ostream& os)
         "  meshimprove smooth --iterations 100 --min-gain 1e-4 --acceptance relaxed \\\n"
         "                     --step-halvings 3 in.off out.off\n"
         "  meshimprove smooth --sharp-angle 60 --slide-border in.off out.off\n"
+        "  meshimprove smooth --sharp-angle 45 --max-crease-change 0.5 in.off out.off\n"
         "  meshimprove smooth --iterations 5 --project jet in.off out.off\n"
         "  meshimprove smooth --iterations 5 --report report.json --png before_after.png \\\n"
         "                     in.off out.off\n"
@@ -864,6 +868,7 @@ int run_smooth(const std::vector<std::string>& args)
                              {"--min-gain", true},
                              {"--slide-border", false},
                              {"--sharp-angle", true},
+                             {"--max-crease-change", true},
                              {"--project", true},
                              {"--report", true},
                              {"--png", true}},
@@ -910,6 +915,15 @@ int run_smooth(const std::vector<std::string>& args)
       ? std::optional<double>(parse_real_if(*arguments.value("--sharp-angle"), "--sharp-angle",
                                             [](double d) { return d > 0 && d <= 180; }, "a number in (0, 180]", command))
       : std::nullopt;
+  if(const auto d = arguments.value("--max-crease-change"))
+  {
+    options.maximum_crease_change =
+      *d == "inf" ? HUGE_VAL
+                  : parse_real_if(*d, "--max-crease-change", [](double x) { return x >= 0 && x < HUGE_VAL; },
+                                  "a number >= 0 or inf", command);
+    if(!sharp_angle)
+      throw usage_error(command, "option '--max-crease-change' bounds the creases of --sharp-angle: give both");
+  }
   const bool bounded = max_deviation || arguments.has("--max-normal-change");
   if(const auto p = arguments.value("--project"))
   {
@@ -1053,6 +1067,10 @@ int run_smooth(const std::vector<std::string>& args)
   if(arguments.has("--min-gain")) settings.push_back("min gain " + number_text(options.minimum_quality_gain));
   if(options.slide_border) settings.push_back("border slides");
   if(sharp_angle) settings.push_back("sharp angle " + number_text(*sharp_angle) + " deg");
+  if(sharp_angle)
+    settings.push_back(options.maximum_crease_change < HUGE_VAL
+                         ? "max crease change " + number_text(options.maximum_crease_change) + " deg"
+                         : std::string("no crease bound"));
   if(!settings.empty())
   {
     std::string text;

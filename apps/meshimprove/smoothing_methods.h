@@ -47,6 +47,7 @@ struct Smoothing_options
   double maximum_normal_change = HUGE_VAL;           // --max-normal-change, in degrees
   double minimum_quality_gain = -HUGE_VAL;           // --min-gain
   bool slide_border = false;                         // --slide-border
+  double maximum_crease_change = 1.0;                // --max-crease-change, in degrees (the library's default)
   Mesh::Property_map<Mesh::Edge_index, bool> feature_edges; // --sharp-angle; must be a valid map of the mesh
   SMI::Projection projection = SMI::Projection::NONE; // --project; only trapezium_drawing() reads it
   std::function<bool(double)> callback;              // the progress bar; empty when there is none
@@ -87,7 +88,9 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
             o.maximum_normal_change,
             P::minimum_quality_gain(
               o.minimum_quality_gain,
-              P::slide_border(o.slide_border, P::projection(o.projection, cgal_parameters))))))));
+              P::slide_border(
+                o.slide_border,
+                P::maximum_crease_change(o.maximum_crease_change, P::projection(o.projection, cgal_parameters)))))))));
   return smoother(mesh, np);
 }
 

@@ -461,7 +461,7 @@ TEST_F(Cli, HelpExitsZeroAndDocumentsExitCodes)
   // Every move control: described in the options, and used in an example.
   const std::string examples = smooth_help.substr(smooth_help.find("Examples:"));
   for(const char* option : {"--acceptance", "--step-halvings", "--max-deviation", "--max-normal-change", "--min-gain",
-                            "--slide-border", "--sharp-angle"})
+                            "--slide-border", "--sharp-angle", "--max-crease-change"})
   {
     EXPECT_NE(smooth_help.find("\n  " + std::string(option) + " "), std::string::npos) << option;
     EXPECT_NE(examples.find(std::string(option) + " "), std::string::npos) << option;
@@ -1161,6 +1161,14 @@ TEST_F(Cli, SharpAngleKeepsTheRidge)
   double lowest = 1;
   for(int i = 1; i < n; ++i) lowest = std::min(lowest, rounded.coordinate(std::size_t(n / 2 * (n + 1) + i), 2));
   EXPECT_LT(lowest, 1.0 - 1e-9);
+  // The crease bound is on by default, and reported; 'inf' turns it off.
+  EXPECT_NE(summary.find("max crease change 1 deg"), std::string::npos) << summary;
+  const std::string tight = ok("smooth --iterations 5 --sharp-angle 60 --max-crease-change 0.5 " + q(file("roof.off")) +
+                               " " + q(file("tight.off")));
+  EXPECT_NE(tight.find("max crease change 0.5 deg"), std::string::npos) << tight;
+  EXPECT_NE(ok("smooth --sharp-angle 60 --max-crease-change inf " + q(file("roof.off")) + " " + q(file("out.off")))
+              .find("no crease bound"),
+            std::string::npos);
   // An angle above the ridge's 90 degrees finds no feature edge.
   EXPECT_EQ(summary_count(ok("smooth --sharp-angle 120 " + q(file("roof.off")) + " " + q(file("out.off"))),
                           "feature edges: "),
@@ -1298,6 +1306,9 @@ const Error_case error_cases[] = {
   {"sharp angle 0", "in.off", good_triangles, "smooth --sharp-angle 0 IN OUT", 1},
   {"sharp angle above 180", "in.off", good_triangles, "smooth --sharp-angle 200 IN OUT", 1},
   {"sharp angle not a number", "in.off", good_triangles, "smooth --sharp-angle sixty IN OUT", 1},
+  {"crease change without sharp angle", "in.off", good_triangles, "smooth --max-crease-change 1 IN OUT", 1},
+  {"negative crease change", "in.off", good_triangles, "smooth --sharp-angle 60 --max-crease-change -1 IN OUT", 1},
+  {"crease change not a number", "in.off", good_triangles, "smooth --sharp-angle 60 --max-crease-change one IN OUT", 1},
   {"bad jitter", nullptr, nullptr, "generate cubic --jitter -1 OUT", 1},
 };
 
