@@ -6,60 +6,41 @@
 # libcgal-demo (/usr/share/doc/libcgal-demo/data.tar.gz, folder data/meshes/),
 # runs it, and copies RESULTS.md into benchmark/features/.
 #
-#   scripts/features.sh [--no-deps] [--no-copy]
+#   scripts/features.sh [--no-deps] [--no-copy] [--committed]
 #
 #   --no-deps   do not check or install Debian packages
 #   --no-copy   leave benchmark/features/RESULTS.md alone (results only in out/features/)
+#   --committed build the committed HEAD (`git archive HEAD` in BUILD_DIR/source,
+#               built in BUILD_DIR/build), not the working tree
 #
 # Writes out/features/ (env OUT_DIR): RESULTS.md, the CSV tables and data/
 # (the extracted meshes). Environment: BUILD_DIR (default build-feat), JOBS
-# (default 2), OUT_DIR, SMI_SKIP_DEPS=1 (as --no-deps).
+# (default 2), OUT_DIR, SMI_SKIP_DEPS=1 (as --no-deps). Steps shared with
+# scripts/paper.sh are in scripts/experiments-common.sh.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-
-copy=1
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --no-deps) export SMI_SKIP_DEPS=1 ;;
-    --no-copy) copy=0 ;;
-    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"; exit 0 ;;
-    *) echo "features.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
-  esac
-  shift
-done
+SMI_EXPERIMENT=features.sh
+# shellcheck source=experiments-common.sh
+source "$ROOT/scripts/experiments-common.sh"
+smi_experiment_options "$@"
 
 start=$SECONDS
-# shellcheck source=install-deps.sh
-source "$ROOT/scripts/install-deps.sh"
-# zlib: the benchmark folder also configures benchmark/paper/, which needs it.
-smi_install_deps zlib1g-dev
+smi_experiment_deps
 
 BUILD_DIR="${BUILD_DIR:-build-feat}"
 JOBS="${JOBS:-2}"
 OUT_DIR="${OUT_DIR:-out/features}"
-DEMO_DATA=/usr/share/doc/libcgal-demo/data.tar.gz
 MESHES=(fandisk.off rotor_small.off couplingdown.off mannequin-devil.off elephant.off)
 
-echo "== build feature_experiments (Release, $BUILD_DIR, -j$JOBS)"
-cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSMI_BUILD_BENCHMARKS=ON \
-      -DSMI_BUILD_TESTS=OFF -DSMI_BUILD_EXAMPLES=OFF -DSMI_BUILD_APPS=OFF >/dev/null
-cmake --build "$BUILD_DIR" --parallel "$JOBS" --target feature_experiments
-driver="$BUILD_DIR/benchmark/features/feature_experiments"
-[[ -x "$driver" ]] || { echo "features.sh: $driver was not built" >&2; exit 1; }
-
-echo "== meshes from $DEMO_DATA into $OUT_DIR/data"
-[[ -f "$DEMO_DATA" ]] || { echo "features.sh: $DEMO_DATA is missing (Debian package libcgal-demo)" >&2; exit 1; }
-mkdir -p "$OUT_DIR/data"
-members=()
-for m in "${MESHES[@]}"; do members+=("data/meshes/$m"); done
-tar -xzf "$DEMO_DATA" -C "$OUT_DIR/data" --strip-components=2 "${members[@]}"
+smi_experiment_build feature_experiments benchmark/features
+smi_experiment_extract "$OUT_DIR/data" "${MESHES[@]}"
 
 echo "== run"
-"$driver" --data "$OUT_DIR/data" --out "$OUT_DIR" --command "scripts/features.sh"
+"$SMI_DRIVER" --data "$OUT_DIR/data" --out "$OUT_DIR" --command "scripts/features.sh"
 
-if [[ $copy -eq 1 ]]; then
+if [[ $SMI_COPY -eq 1 ]]; then
   echo "== copy RESULTS.md into benchmark/features/"
   cp "$OUT_DIR/RESULTS.md" benchmark/features/RESULTS.md
 fi

@@ -5,12 +5,13 @@
 //   paper_experiments --data DIR --out DIR [--extra-quads FILE] [--only LIST] [--command TEXT] [--label TEXT]
 //
 //   --data DIR          folder with the libcgal-demo meshes mannequin-devil.off,
-//                       elephant.off, cow.off, fandisk.off, cylinder_locally_refined.off
+//                       elephant.off, cow.off, fandisk.off, cylinder_locally_refined.off,
+//                       armadillo.off
 //   --out DIR           where the tables (CSV, JSON), figures/ (PNG) and RESULTS.md go
 //   --extra-quads FILE  an optional real quad mesh (fandisk_quads.off) for Tables 5-6;
 //                       skipped when absent
 //   --only LIST         comma-separated subset of: mannequin, folded, quads, graded,
-//                       terrain, cubic (default: all)
+//                       terrain, cubic, projection (issue 9) (default: all)
 //   --command TEXT      the command line to quote in RESULTS.md (default: scripts/paper.sh)
 //   --label TEXT        what to say about the library code in RESULTS.md (scripts/paper.sh: the commit)
 //
@@ -30,6 +31,8 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -40,12 +43,18 @@
 #include <CGAL/Surface_mesh_improvement/generators.h>
 #include <CGAL/Surface_mesh_improvement/laplacian_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/measures.h>
+#include <CGAL/Surface_mesh_improvement/projection.h>
 #include <CGAL/Surface_mesh_improvement/signed_quality.h>
 #include <CGAL/Surface_mesh_improvement/smart_laplacian_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
 #include <CGAL/Surface_mesh_improvement/weighted_angle_based_smoothing.h>
 
 #include <boost/property_map/property_map.hpp>
+
+#ifdef SMI_WITH_OPENMESH
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -491,22 +500,24 @@ Shape_result shape(const Mesh& start, const Mesh& result)
   return r;
 }
 
-// The reference normals the quality check of a smoother run on `start` uses.
-std::vector<V3> start_reference_normals(const Mesh& start)
+// The reference normals the quality check of a smoother run on `start` uses,
+// indexed by face index: results are measured along them with the library's
+// named parameter face_normal_map (see along()).
+using Reference_normals = std::vector<K::Vector_3>;
+
+Reference_normals start_reference_normals(const Mesh& start)
 {
-  std::vector<K::Vector_3> n(start.number_of_faces() + start.number_of_removed_faces());
+  Reference_normals n(start.number_of_faces() + start.number_of_removed_faces());
   SMI::reference_face_normals(start, boost::make_iterator_property_map(n.begin(), get(CGAL::face_index, start)));
-  std::vector<V3> out;
-  for(const auto& v : n) out.push_back({CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())});
-  return out;
+  return n;
 }
 
-// Faces of `m` with k < 0 along the given per-face directions.
-std::size_t inverted_along(const Mesh& m, const std::vector<V3>& reference)
+// Named parameters that measure a mesh with the connectivity of `start` along
+// the reference normals of `start`.
+auto along(const Reference_normals& reference)
 {
-  std::size_t count = 0;
-  for(auto f : m.faces()) count += face_k(m, f, reference[f.idx()]) < 0;
-  return count;
+  return CGAL::parameters::face_normal_map(
+    boost::make_iterator_property_map(reference.cbegin(), boost::property_map<Mesh, CGAL::face_index_t>::const_type()));
 }
 
 // ---------------------------------------------------------------------------
@@ -918,13 +929,13 @@ void run_folded(Context& ctx)
     if(!file_exists(path)) continue;
     const Mesh m = read_mesh(path);
     Real r{file, {SMI::quality_statistics(m)}, m.number_of_faces(), {}};
-    const std::vector<V3> ref = start_reference_normals(m);
-    r.along_start.push_back(inverted_along(m, ref));
+    const Reference_normals ref = start_reference_normals(m);
+    r.along_start.push_back(SMI::quality_statistics(m, along(ref)).inverted_faces);
     for(unsigned k = 1; k <= max_passes; ++k)
     {
       const Mesh p = smoothed(Method::td, m, k);
       r.q.push_back(SMI::quality_statistics(p));
-      r.along_start.push_back(inverted_along(p, ref));
+      r.along_start.push_back(SMI::quality_statistics(p, along(ref)).inverted_faces);
     }
     reals.push_back(r);
   }
@@ -959,10 +970,10 @@ void run_folded(Context& ctx)
   row = {"folded elephant, push 0.50 (Tables 3-4)", std::to_string(start.number_of_faces())};
   for(const auto& x : q) row.push_back(std::to_string(x.inverted_faces));
   per.rows.push_back(row);
-  const std::vector<V3> reference = start_reference_normals(start);
+  const Reference_normals reference = start_reference_normals(start);
   row = {"the same, along the start mesh's reference normals", std::to_string(start.number_of_faces()),
-         std::to_string(inverted_along(start, reference))};
-  for(const Mesh& m : pass_mesh) row.push_back(std::to_string(inverted_along(m, reference)));
+         std::to_string(SMI::quality_statistics(start, along(reference)).inverted_faces)};
+  for(const Mesh& m : pass_mesh) row.push_back(std::to_string(SMI::quality_statistics(m, along(reference)).inverted_faces));
   per.rows.push_back(row);
   // The same start folded with other pushes.
   for(double other_push : {0.1, 0.25, 1.0})
@@ -1055,21 +1066,24 @@ void run_folded(Context& ctx)
       if(counts[k] == 0) return std::to_string(k);
     return std::string("never");
   };
-  std::vector<std::size_t> fresh, along{inverted_along(start, reference)};
+  std::vector<std::size_t> fresh, along_start{SMI::quality_statistics(start, along(reference)).inverted_faces};
   for(const auto& x : q) fresh.push_back(x.inverted_faces);
-  for(const Mesh& m : pass_mesh) along.push_back(inverted_along(m, reference));
+  for(const Mesh& m : pass_mesh) along_start.push_back(SMI::quality_statistics(m, along(reference)).inverted_faces);
   auto good = [](const SMI::Quality_statistics& x) { return x.histogram_percent[4] + x.histogram_percent[5]; };
   std::size_t positive_at_start = 0, positive_next_to_fold = 0;
   {
     const auto k5_fresh = face_qualities(pass_mesh[4]);
+    std::vector<double> k_start(reference.size(), 0.);
+    SMI::face_signed_qualities(start, boost::make_iterator_property_map(k_start.begin(), get(CGAL::face_index, start)),
+                               along(reference));
     for(auto f : start.faces())
     {
-      if(!(k5_fresh[f.idx()] < 0 && face_k(start, f, reference[f.idx()]) > 0)) continue;
+      if(!(k5_fresh[f.idx()] < 0 && k_start[f.idx()] > 0)) continue;
       ++positive_at_start;
       bool next_to_fold = false;
       for(auto v : vertices_around_face(start.halfedge(f), start))
         for(auto g : faces_around_target(start.halfedge(v), start))
-          next_to_fold = next_to_fold || (g != Mesh::null_face() && face_k(start, g, reference[g.idx()]) < 0);
+          next_to_fold = next_to_fold || (g != Mesh::null_face() && k_start[g.idx()] < 0);
       positive_next_to_fold += next_to_fold;
     }
   }
@@ -1079,8 +1093,8 @@ void run_folded(Context& ctx)
          << "whose reference normals are re-derived from the result): " << fresh[0] << " at the start, " << fresh[1]
          << " after one pass, " << fresh[5] << " after five, " << fresh[10] << " after ten (first pass with none: "
          << first_zero(fresh) << "). *Along the start mesh's reference normals*, the ones the quality check of the "
-         << "run uses: " << along[0] << ", " << along[1] << ", " << along[5] << ", " << along[10] << " (first pass with none: "
-         << first_zero(along) << "). The paper: 0.1 %, 0.04 %, 0 %. Of the " << fresh[5] << " faces the fresh "
+         << "run uses: " << along_start[0] << ", " << along_start[1] << ", " << along_start[5] << ", " << along_start[10] << " (first pass with none: "
+         << first_zero(along_start) << "). The paper: 0.1 %, 0.04 %, 0 %. Of the " << fresh[5] << " faces the fresh "
          << "measure finds inverted after 5 passes, " << positive_at_start << " were positive at the start, "
          << positive_next_to_fold << " of them sharing a vertex with a face inverted at the start: such a face passes "
          << "for sound next to the fold, stays positive along its start normal (as the quality check guarantees), and "
@@ -1687,6 +1701,33 @@ double checked_distance(const SMI::Height_field& h, V3 p)
   return std::min(d, std::sqrt(best));
 }
 
+// The rows of Table 7 for a mesh of the cubic surface: the eight values of
+// compare_with_height_field (Gaussian curvature max/mean, mean curvature
+// max/mean, normal max/mean, E max/mean), then E max/mean with checked_distance.
+std::array<double, 10> cubic_errors(const Mesh& m, const SMI::Height_field& surface)
+{
+  const SMI::Height_field_comparison c = SMI::compare_with_height_field(m, surface);
+  std::array<double, 10> out{{c.gaussian_curvature.max, c.gaussian_curvature.mean, c.mean_curvature.max,
+                              c.mean_curvature.mean, c.vertex_normal_degrees.max, c.vertex_normal_degrees.mean,
+                              c.deviation.max, c.deviation.mean, 0., 0.}};
+  std::size_t n = 0;
+  for(auto x : m.vertices())
+  {
+    const double d = checked_distance(surface, v3(m.point(x)));
+    out[8] = std::max(out[8], d);
+    out[9] += d;
+    ++n;
+  }
+  out[9] /= double(std::max<std::size_t>(n, 1));
+  return out;
+}
+
+// The names of the rows of cubic_errors().
+const std::array<const char*, 10> cubic_error_names{{"max Gaussian curvature change", "mean Gaussian curvature change",
+                                                     "max mean curvature change", "mean mean curvature change",
+                                                     "max normal change (deg)", "mean normal change (deg)", "E_max",
+                                                     "E_aver", "E_max, checked (grid search + Newton)", "E_aver, checked"}};
+
 void run_cubic(Context& ctx)
 {
   const auto start_time = std::chrono::steady_clock::now();
@@ -1738,35 +1779,13 @@ void run_cubic(Context& ctx)
                                      {4.89858, 4.73702, 3.46709}, {1.051849, 0.809531, 0.656461},
                                      {0.007234, 0.00361, 0.00181}, {0.001524, 0.000491, 0.000326}};
   auto rows7 = [&](Table& t, unsigned p, bool with_paper) {
-    const char* names[8] = {"max Gaussian curvature change", "mean Gaussian curvature change", "max mean curvature change",
-                            "mean mean curvature change", "max normal change (deg)", "mean normal change (deg)", "E_max",
-                            "E_aver"};
-    auto values = [](const SMI::Height_field_comparison& c) {
-      return std::array<double, 8>{{c.gaussian_curvature.max, c.gaussian_curvature.mean, c.mean_curvature.max,
-                                    c.mean_curvature.mean, c.vertex_normal_degrees.max, c.vertex_normal_degrees.mean,
-                                    c.deviation.max, c.deviation.mean}};
-    };
     std::vector<std::array<double, 10>> ours;
-    auto with_check = [&](const Mesh& m) {
-      const auto v = values(SMI::compare_with_height_field(m, surface));
-      std::array<double, 10> out{};
-      std::copy(v.begin(), v.end(), out.begin());
-      std::size_t n = 0;
-      for(auto x : m.vertices())
-      {
-        const double d = checked_distance(surface, v3(m.point(x)));
-        out[8] = std::max(out[8], d);
-        out[9] += d;
-        ++n;
-      }
-      out[9] /= double(n);
-      return out;
-    };
+    auto with_check = [&](const Mesh& m) { return cubic_errors(m, surface); };
     for(Method m : methods) ours.push_back(with_check(result.at({m, p})));
     const auto initial = with_check(start);
     for(int r = 0; r < 10; ++r)
     {
-      std::vector<std::string> row{r < 8 ? names[r] : r == 8 ? "E_max, checked (grid search + Newton)" : "E_aver, checked"};
+      std::vector<std::string> row{cubic_error_names[std::size_t(r)]};
       if(with_paper)
         for(int c = 0; c < 3; ++c) row.push_back(r < 8 ? fmt_g(paper[r][c], 6) : "-");
       row.push_back(fmt_g(initial[std::size_t(r)], 4));
@@ -1922,6 +1941,411 @@ void run_cubic(Context& ctx)
   ctx.notes.push_back("cubic: " + fmt(seconds_since(start_time), 1) + " s");
 }
 
+// ---------------------------------------------------------------------------
+// Issue 9: TD with its candidate projected onto the input's tangent plane or a
+// jet fitted to the input, against the tangential smoothers of CGAL and OpenMesh
+
+#ifdef SMI_WITH_OPENMESH
+using OM_mesh = OpenMesh::TriMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
+
+// OpenMesh's JacobiLaplaceSmootherT (tangential, C0) on a double-precision copy
+// of `m`, the positions written back; returns the seconds of the smoother alone.
+double openmesh_tangential_smoothing(Mesh& m, unsigned passes)
+{
+  OM_mesh om;
+  std::vector<OM_mesh::VertexHandle> handle(m.number_of_vertices() + m.number_of_removed_vertices());
+  for(auto v : m.vertices())
+  {
+    const V3 p = v3(m.point(v));
+    handle[v.idx()] = om.add_vertex(OM_mesh::Point(p.x, p.y, p.z));
+  }
+  for(auto f : m.faces())
+  {
+    std::vector<OM_mesh::VertexHandle> corners;
+    for(auto v : vertices_around_face(m.halfedge(f), m)) corners.push_back(handle[v.idx()]);
+    om.add_face(corners);
+  }
+  om.request_vertex_normals();
+  om.request_face_normals();
+  om.update_normals();
+  const auto start = std::chrono::steady_clock::now();
+  OpenMesh::Smoother::JacobiLaplaceSmootherT<OM_mesh> smoother(om);
+  smoother.initialize(OpenMesh::Smoother::SmootherT<OM_mesh>::Tangential, OpenMesh::Smoother::SmootherT<OM_mesh>::C0);
+  smoother.smooth(passes);
+  const double seconds = seconds_since(start);
+  for(auto v : m.vertices())
+  {
+    const OM_mesh::Point& p = om.point(handle[v.idx()]);
+    m.point(v) = Point(p[0], p[1], p[2]);
+  }
+  return seconds;
+}
+#endif
+
+std::string projection_name(SMI::Projection p)
+{
+  switch(p)
+  {
+    case SMI::Projection::NONE: return "none";
+    case SMI::Projection::TANGENT_PLANE: return "tangent";
+    case SMI::Projection::JET: return "jet";
+  }
+  return "?";
+}
+
+// The projections this build can run: JET needs Eigen.
+std::vector<SMI::Projection> available_projections()
+{
+  std::vector<SMI::Projection> p{SMI::Projection::NONE, SMI::Projection::TANGENT_PLANE};
+#ifdef CGAL_EIGEN3_ENABLED
+  p.push_back(SMI::Projection::JET);
+#endif
+  return p;
+}
+
+// One timed call of a smoother on a copy of `start`: the result, its report
+// and the seconds of the call (the smallest of `repeats` identical calls, each
+// on a fresh copy, as the machine may be loaded).
+struct Timed_run
+{
+  Mesh mesh;
+  SMI::Improvement_report report;
+  double seconds = 0;
+};
+
+Timed_run timed(const Mesh& start, int repeats, const std::function<SMI::Improvement_report(Mesh&, double&)>& run)
+{
+  Timed_run best;
+  best.seconds = HUGE_VAL;
+  for(int i = 0; i < repeats; ++i)
+  {
+    Mesh m = start;
+    double seconds = -1; // set by `run` when it times a part of itself only
+    const auto t0 = std::chrono::steady_clock::now();
+    SMI::Improvement_report report = run(m, seconds);
+    if(seconds < 0) seconds = seconds_since(t0);
+    if(seconds < best.seconds) best = {std::move(m), std::move(report), seconds};
+  }
+  return best;
+}
+
+// TD with `projection`; `passes` = 0 builds the surfaces of the projection and stops.
+template <class NamedParameters>
+SMI::Improvement_report td_projected(Mesh& m, unsigned passes, SMI::Projection projection, const NamedParameters& np)
+{
+  return SMI::trapezium_drawing(m, SMI::parameters::projection(projection, np.number_of_iterations(passes)));
+}
+
+void run_projection(Context& ctx)
+{
+  const auto start_time = std::chrono::steady_clock::now();
+  const std::size_t n = 64;
+  const double jitter = 0.2;
+  const std::uint64_t seed = 7;
+  const unsigned passes = 5;
+  const int repeats = 3;
+  Mesh start;
+  SMI::make_height_field_grid(n, SMI::cubic_surface_height, jitter, seed, start);
+  ctx.save("issue9_cubic_start.off", start);
+  const SMI::Height_field surface = SMI::Height_field::cubic();
+  const Reference_normals start_reference = start_reference_normals(start);
+  const auto none = CGAL::parameters::default_values();
+
+  struct Column
+  {
+    std::string name;
+    std::function<SMI::Improvement_report(Mesh&, double&)> run;
+  };
+  std::vector<Column> columns = {
+    {"Laplacian", [&](Mesh& m, double&) { return SMI::laplacian_smoothing(m, CGAL::parameters::number_of_iterations(passes)); }},
+    {"BDS", [&](Mesh& m, double&) {
+       return SMI::back_to_discrete_surface_smoothing(m, CGAL::parameters::number_of_iterations(passes));
+     }},
+    {"CGAL tangential_relaxation", [&](Mesh& m, double&) {
+       PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(passes));
+       return SMI::Improvement_report{};
+     }},
+#ifdef SMI_WITH_OPENMESH
+    {"OpenMesh JacobiLaplace (tangential, C0)", [&](Mesh& m, double& seconds) {
+       seconds = openmesh_tangential_smoothing(m, passes);
+       return SMI::Improvement_report{};
+     }},
+#endif
+  };
+  const std::size_t first_td = columns.size();
+  for(SMI::Projection p : available_projections())
+    columns.push_back({p == SMI::Projection::NONE ? std::string("TD") : "TD + " + projection_name(p),
+                       [&, p](Mesh& m, double&) { return td_projected(m, passes, p, none); }});
+  const bool have_jet = columns.back().name == "TD + jet";
+  const bool have_openmesh = first_td == 4;
+
+  std::vector<Timed_run> runs;
+  std::vector<std::array<double, 10>> errors;
+  std::vector<SMI::Quality_statistics> q{SMI::quality_statistics(start)};
+  for(const Column& c : columns)
+  {
+    runs.push_back(timed(start, repeats, c.run));
+    errors.push_back(cubic_errors(runs.back().mesh, surface));
+    q.push_back(SMI::quality_statistics(runs.back().mesh));
+  }
+  const std::array<double, 10> initial = cubic_errors(start, surface);
+  // The surfaces of the projections alone: a call with number_of_iterations(0).
+  std::map<SMI::Projection, double> build_seconds;
+  for(SMI::Projection p : available_projections())
+    build_seconds[p] = timed(start, repeats, [&](Mesh& m, double&) { return td_projected(m, 0, p, none); }).seconds;
+
+  ctx.md << "## Issue 9: TD with its candidate projected onto a tangent plane or a fitted jet\n\n"
+         << "Command: `" << ctx.command << "` (this part alone: `" << ctx.driver("projection") << "`).\n\n"
+         << "`trapezium_drawing(mesh, SMI::parameters::projection(p, CGAL::parameters::number_of_iterations(" << passes
+         << ")))` with "
+         << "`Projection::NONE` (the paper's TD), `TANGENT_PLANE` (the move projected onto the input's tangent plane at "
+         << "the vertex) and `JET` (the candidate projected onto a degree-3 jet fitted with `CGAL::Monge_via_jet_fitting` "
+         << "to the vertex's input 2-ring, built once per call), against the tangential smoothers of CGAL "
+         << "(`Polygon_mesh_processing::tangential_relaxation`, its defaults: border fixed) and, when `libopenmesh-dev` "
+         << "is installed, OpenMesh's `JacobiLaplaceSmootherT` (tangential, C0, on a double-precision copy; border fixed)"
+         << (have_openmesh ? "" : " (**not installed in this run: its column is missing**)")
+         << (have_jet ? "" : "; **this build has no Eigen, so the TD + jet column is missing**") << ". "
+         << "Setting of issue 9: the cubic surface z = 4x^3 + 6y^3 on [-1, 1]^2, `make_height_field_grid` with **n = " << n
+         << " cells per side** (" << start.number_of_vertices() << " vertices, " << start.number_of_faces()
+         << " triangles), jitter " << fmt(jitter, 2) << ", seed " << seed << " (the grid of Tables 7-8, twice as fine), "
+         << passes << " passes, border fixed. The rows are those of Table 7 (`compare_with_height_field` against the "
+         << "analytic surface, and E checked by grid search); the best smoother of each row is in bold. Times are the "
+         << "smallest of " << repeats << " identical calls (OpenMesh: the smoother alone, without the copy).\n\n";
+
+  Table t{"issue9_table7", "Table 7 extended (issue 9): cubic surface, " + std::to_string(n) + " x " + std::to_string(n) +
+                             " jittered grid, " + std::to_string(passes) + " passes",
+          {"", "initial"}, {}};
+  for(const Column& c : columns) t.columns.push_back(c.name);
+  std::vector<std::size_t> best_of_row(10, 0);
+  for(std::size_t r = 0; r < 10; ++r)
+  {
+    std::vector<std::string> row{cubic_error_names[r], fmt_g(initial[r], 4)};
+    for(std::size_t c = 0; c < columns.size(); ++c)
+      if(errors[c][r] < errors[best_of_row[r]][r]) best_of_row[r] = c;
+    for(std::size_t c = 0; c < columns.size(); ++c)
+    {
+      const std::string v = fmt_g(errors[c][r], 4);
+      row.push_back(c == best_of_row[r] ? "**" + v + "**" : v);
+    }
+    t.rows.push_back(row);
+  }
+  auto quality_row = [&](const std::string& name, const std::function<std::string(const SMI::Quality_statistics&)>& cell) {
+    std::vector<std::string> row{name};
+    for(const auto& s : q) row.push_back(cell(s));
+    t.rows.push_back(row);
+  };
+  quality_row("mean k", [](const SMI::Quality_statistics& s) { return fmt(s.mean_quality, 4); });
+  quality_row("min k", [](const SMI::Quality_statistics& s) { return fmt(s.min_quality, 4); });
+  std::vector<std::string> row{"inverted faces along the start's reference normals",
+                               std::to_string(SMI::quality_statistics(start, along(start_reference)).inverted_faces)};
+  for(const Timed_run& r : runs)
+    row.push_back(std::to_string(SMI::quality_statistics(r.mesh, along(start_reference)).inverted_faces));
+  t.rows.push_back(row);
+  row = {"vertex moves (all passes) / projection fallbacks", "-"};
+  for(std::size_t c = 0; c < columns.size(); ++c)
+    row.push_back(c < first_td ? "-" : std::to_string(runs[c].report.number_of_moves()) + " / " +
+                                         std::to_string(runs[c].report.number_of_projection_fallbacks));
+  t.rows.push_back(row);
+  row = {"call time (s)", "-"};
+  for(const Timed_run& r : runs) row.push_back(fmt(r.seconds, 4));
+  t.rows.push_back(row);
+  ctx.table(t);
+
+  // Where TD + jet wins, and where it does not.
+  const std::size_t jet = columns.size() - 1, td = first_td;
+  std::vector<std::string> jet_wins, jet_loses;
+  for(std::size_t r = 0; r < 10; ++r)
+  {
+    if(r == 6 || r == 7) continue; // E without the check: the checked rows below say the same, reliably
+    if(best_of_row[r] == jet) jet_wins.push_back(cubic_error_names[r]);
+    else
+      jet_loses.push_back(std::string(cubic_error_names[r]) + " (best: " + columns[best_of_row[r]].name + " " +
+                          fmt_g(errors[best_of_row[r]][r], 3) + ", TD + jet " + fmt_g(errors[jet][r], 3) + ")");
+  }
+  auto joined = [](const std::vector<std::string>& v) {
+    std::string out;
+    for(std::size_t i = 0; i < v.size(); ++i) out += (i ? "; " : "") + v[i];
+    return out.empty() ? std::string("none") : out;
+  };
+  // Columns whose E of compare_with_height_field differs from the checked E.
+  std::vector<std::string> unchecked_off;
+  for(std::size_t c = 0; c < columns.size(); ++c)
+    if(std::abs(errors[c][6] - errors[c][8]) > 1e-9 || std::abs(errors[c][7] - errors[c][9]) > 1e-9)
+      unchecked_off.push_back(columns[c].name);
+  if(have_jet)
+    ctx.md << "**Reading.** Of the eight rows that matter (curvatures, normals, and the checked E; the unchecked E "
+           << "rows differ from the checked ones for: " << joined(unchecked_off) << "), **TD + jet is best on " << jet_wins.size()
+           << "**: " << joined(jet_wins) << ". It is not best on " << jet_loses.size() << ": " << joined(jet_loses)
+           << ". Against plain TD, the jet takes E_aver from " << fmt_g(errors[td][9], 3) << " to "
+           << fmt_g(errors[jet][9], 3) << " and E_max from " << fmt_g(errors[td][8], 3) << " to "
+           << fmt_g(errors[jet][8], 3) << "; the tangent plane alone gives " << fmt_g(errors[td + 1][9], 3) << " / "
+           << fmt_g(errors[td + 1][8], 3) << ". The curvature rows measure the discrete curvatures of the mesh, which "
+           << "depend on the shape of the triangles as much as on where the vertices are, so being on the surface does "
+           << "not make them small by itself. The call of TD + jet took " << fmt(runs[jet].seconds, 3) << " s against "
+           << fmt(runs[td].seconds, 3) << " s for TD; building the jets alone (a call with `number_of_iterations(0)`) "
+           << "takes " << fmt(build_seconds[SMI::Projection::JET], 3) << " s, against "
+           << fmt(build_seconds[SMI::Projection::NONE], 4) << " s for the same call without projection.\n\n";
+
+  // Issue 9's prototype numbers (copied from the issue) next to ours.
+  struct Prototype
+  {
+    std::string column;
+    double e_aver, e_max;
+  };
+  const std::vector<Prototype> prototypes = {{"TD", 1.0e-3, 1.2e-2}, {"TD + tangent", 3.5e-4, 4.5e-3},
+                                             {"TD + jet", 1.0e-4, 7.9e-4}, {"OpenMesh JacobiLaplace (tangential, C0)", 3.0e-4, 7.0e-3},
+                                             {"BDS", 1.7e-3, 9.8e-3}, {"Laplacian", 2.8e-2, 8.8e-2}};
+  Table tp{"issue9_prototypes", "E of issue 9's prototypes (copied from the issue) and of the library (checked E)",
+           {"method", "issue 9: E_aver", "issue 9: E_max", "ours: E_aver", "ours: E_max"}, {}};
+  for(const Prototype& p : prototypes)
+  {
+    std::vector<std::string> r{p.column, fmt_g(p.e_aver, 2), fmt_g(p.e_max, 2), "-", "-"};
+    for(std::size_t c = 0; c < columns.size(); ++c)
+      if(columns[c].name == p.column) r[3] = fmt_g(errors[c][9], 3), r[4] = fmt_g(errors[c][8], 3);
+    tp.rows.push_back(r);
+  }
+  ctx.table(tp);
+  ctx.md << "The issue's prototypes were measured on a grid whose size convention and jitter the issue does not give, "
+         << "so only the order of the methods can be compared.\n\n";
+
+  // Table 8 for the same runs.
+  Table t8{"issue9_table8", "Table 8 extended (issue 9): histograms of the signed aspect ratio, " + std::to_string(n) +
+                              " x " + std::to_string(n) + " cubic grid (percent of faces)",
+           {"k", "initial"}, {}};
+  std::vector<int> order;
+  for(std::size_t c = 0; c <= columns.size(); ++c)
+  {
+    if(c > 0) t8.columns.push_back(columns[c - 1].name);
+    order.push_back(int(c));
+  }
+  histogram_rows(t8, {}, q, order, true);
+  ctx.table(t8);
+  std::vector<std::pair<std::string, SMI::Quality_statistics>> series{{"initial", q[0]}};
+  for(std::size_t c = first_td; c < columns.size(); ++c) series.push_back({columns[c].name, q[c + 1]});
+  histogram_chart(ctx.figures() + "/issue9_cubic_histogram.png",
+                  "Cubic surface " + std::to_string(n) + "x" + std::to_string(n) + ": TD with and without projection", series);
+  ctx.figure("issue9_cubic_histogram.png", "Issue 9's Table 8 as bars: initial, TD, TD + tangent, TD + jet after 5 passes");
+  if(have_jet)
+  {
+    const SMI::Quality_statistics &a = q[td + 1], &b = q[jet + 1];
+    const double poor_a = a.histogram_percent[0] + a.histogram_percent[1], poor_b = b.histogram_percent[0] + b.histogram_percent[1];
+    const double good_a = a.histogram_percent[4] + a.histogram_percent[5], good_b = b.histogram_percent[4] + b.histogram_percent[5];
+    const bool no_worse = poor_b <= poor_a && good_b >= good_a && b.mean_quality >= a.mean_quality && b.min_quality >= a.min_quality;
+    const bool worse = poor_b > poor_a && good_b < good_a && b.mean_quality < a.mean_quality;
+    double largest_bin_difference = 0;
+    for(std::size_t i = 0; i < 6; ++i)
+      largest_bin_difference = std::max(largest_bin_difference, std::abs(a.histogram_percent[i] - b.histogram_percent[i]));
+    ctx.md << "**Histogram, TD + jet against TD.** "
+           << (no_worse ? "No worse on every count" : worse ? "Worse on every count" : "Better on some counts, worse on others")
+           << ", no bin differing by more than " << fmt(largest_bin_difference, 2) << " percent points"
+           << ": faces below k = 0.2 " << fmt(poor_b, 2) << " % (TD " << fmt(poor_a, 2) << " %), at or above 0.6 "
+           << fmt(good_b, 2) << " % (TD " << fmt(good_a, 2) << " %), mean k " << fmt(b.mean_quality, 4) << " (TD "
+           << fmt(a.mean_quality, 4) << "), min k " << fmt(b.min_quality, 4) << " (TD " << fmt(a.min_quality, 4) << "). "
+           << "A projected candidate is a different candidate: the quality check judges it like any other, so the "
+           << "projection cannot invert a face, but it can make a move that plain TD would have made fail the check, "
+           << "or the other way round.\n\n";
+  }
+
+  // Real meshes: the projections on libcgal-demo meshes, measured against the input.
+  struct Real
+  {
+    std::string file;
+    bool hold_sharp_edges;
+  };
+  const double sharp_degrees = 30;
+  Table ts{"issue9_real_meshes", "Issue 9 on real meshes: TD, " + std::to_string(passes) + " passes, with and without projection",
+           {"mesh", "projection", "volume change (%)", "mean / max normal change (deg)",
+            "mean / max distance to the input (x 1e-3 of the diagonal)", "mean k: input -> result (gain)", "min k: input -> result",
+            "inverted faces along the input's normals", "vertex moves / fallbacks"}, {}};
+  const int real_repeats = 5;
+  Table tt{"issue9_real_meshes_time", "Issue 9 on real meshes: time of one call of TD (" + std::to_string(passes) +
+                                        " passes), seconds, smallest of " + std::to_string(real_repeats),
+           {"mesh", "projection", "call", "call with 0 passes (setup + surfaces)", "surfaces alone (difference to none)",
+            "call without building the surfaces"}, {}};
+  std::ostringstream reading;
+  for(const Real& real : {Real{"mannequin-devil.off", false}, Real{"armadillo.off", false}, Real{"fandisk.off", true}})
+  {
+    const std::string path = ctx.data_dir + "/" + real.file;
+    if(!file_exists(path))
+    {
+      ctx.skipped.push_back(real.file + " (issue 9 real meshes: not in " + ctx.data_dir + ")");
+      continue;
+    }
+    const Mesh input = read_mesh(path);
+    std::set<vertex_descriptor> held;
+    if(real.hold_sharp_edges)
+    {
+      std::set<Mesh::Edge_index> sharp;
+      PMP::detect_sharp_edges(input, sharp_degrees, CGAL::make_boolean_property_map(sharp));
+      for(auto e : sharp) held.insert(input.vertex(e, 0)), held.insert(input.vertex(e, 1));
+    }
+    const auto np = CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(held));
+    const std::string label = real.file + (real.hold_sharp_edges ? ", " + std::to_string(held.size()) + " vertices of edges sharper than " +
+                                                                     fmt(sharp_degrees, 0) + " deg held"
+                                                                 : std::string());
+    const Reference_normals reference = start_reference_normals(input);
+    const SMI::Quality_statistics q_in = SMI::quality_statistics(input, along(reference));
+    std::map<SMI::Projection, double> mean_distance;
+    for(SMI::Projection p : available_projections())
+    {
+      // The call, the same call with 0 passes, and that without projection, in
+      // turn, each the smallest of `real_repeats`: the three see the same load.
+      Timed_run r;
+      r.seconds = HUGE_VAL;
+      double setup = HUGE_VAL, setup_none = HUGE_VAL;
+      for(int i = 0; i < real_repeats; ++i)
+      {
+        setup_none = std::min(setup_none, timed(input, 1, [&](Mesh& m, double&) {
+                                            return td_projected(m, 0, SMI::Projection::NONE, np);
+                                          }).seconds);
+        setup = std::min(setup, timed(input, 1, [&](Mesh& m, double&) { return td_projected(m, 0, p, np); }).seconds);
+        Timed_run run = timed(input, 1, [&](Mesh& m, double&) { return td_projected(m, passes, p, np); });
+        if(run.seconds < r.seconds) r = std::move(run);
+      }
+      const SMI::Shape_change s = SMI::shape_change(input, r.mesh);
+      const SMI::Quality_statistics q_out = SMI::quality_statistics(r.mesh, along(reference));
+      mean_distance[p] = s.relative_deviation.mean;
+      ts.rows.push_back({label, projection_name(p), fmt(s.volume_change_percent, 4),
+                         fmt(s.vertex_normal_degrees.mean, 3) + " / " + fmt(s.vertex_normal_degrees.max, 2),
+                         fmt(1e3 * s.relative_deviation.mean, 4) + " / " + fmt(1e3 * s.relative_deviation.max, 3),
+                         fmt(q_in.mean_quality, 4) + " -> " + fmt(q_out.mean_quality, 4) + " (" +
+                           (q_out.mean_quality >= q_in.mean_quality ? "+" : "") + fmt(q_out.mean_quality - q_in.mean_quality, 4) + ")",
+                         fmt(q_in.min_quality, 3) + " -> " + fmt(q_out.min_quality, 3),
+                         std::to_string(q_in.inverted_faces) + " -> " + std::to_string(q_out.inverted_faces),
+                         std::to_string(r.report.number_of_moves()) + " / " + std::to_string(r.report.number_of_projection_fallbacks)});
+      const double surfaces = setup - setup_none;
+      tt.rows.push_back({real.file + " (" + std::to_string(input.number_of_vertices()) + " vertices)", projection_name(p),
+                         fmt(r.seconds, 4), fmt(setup, 4), p == SMI::Projection::NONE ? "-" : fmt(surfaces, 4),
+                         p == SMI::Projection::NONE ? fmt(r.seconds, 4) : fmt(r.seconds - surfaces, 4)});
+    }
+    reading << " " << real.file << ":";
+    for(SMI::Projection p : available_projections())
+      reading << (p == SMI::Projection::NONE ? " " : ", ") << fmt(1e3 * mean_distance[p], 4) << " (" << projection_name(p) << ")";
+    reading << ";";
+  }
+  ctx.md << "**Real meshes.** `mannequin-devil.off`, `armadillo.off` and `fandisk.off` of libcgal-demo, as they come, "
+         << passes << " passes of TD with each projection. On `fandisk.off` the vertices of the edges that "
+         << "`PMP::detect_sharp_edges` finds sharper than " << fmt(sharp_degrees, 0) << " degrees are held "
+         << "(`vertex_is_constrained_map`), so that only its smooth parts move. "
+         << "Volume, normal change and distance to the input surface are `shape_change` against the input (distance: "
+         << "each result vertex to the input's faces, over the bounding-box diagonal); k is `quality_statistics` along the "
+         << "input's reference normals (`face_normal_map`, the frame of the quality check). The input is the only surface "
+         << "known here, so a small distance means staying on the input's facets, which is not the same as staying on "
+         << "the smooth surface the facets approximate: the cubic surface above measures the latter.\n\n";
+  ctx.table(ts);
+  ctx.md << "Time: the jets and planes are built once per call, before the first pass; a call with "
+         << "`number_of_iterations(0)` does only that (and the setup every call has), so \"surfaces alone\" is its time "
+         << "minus the same call without projection, and \"call without building the surfaces\" is the call minus that.\n\n";
+  ctx.table(tt);
+  ctx.md << "Mean distance to the input surface (x 1e-3 of the diagonal):" << reading.str()
+         << " the projections do not bring the result closer to the input's facets (their surfaces are smooth, the "
+         << "facets are not), and the jets fall back to plain TD wherever the fit is ill-posed or misses the 2-ring "
+         << "(column \"fallbacks\", vertices counted once per call). The machine is shared with other builds: "
+         << "differences of a few milliseconds in the times are noise, and a difference of two timed calls can even "
+         << "come out negative.\n\n";
+  ctx.notes.push_back("projection: " + fmt(seconds_since(start_time), 1) + " s");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -1962,7 +2386,7 @@ int main(int argc, char** argv)
     else if(a == "-h" || a == "--help")
     {
       std::cout << "usage: paper_experiments --data DIR --out DIR [--extra-quads FILE] [--only LIST] [--command TEXT] [--label TEXT]\n"
-                   "  LIST: comma-separated subset of mannequin,folded,quads,graded,terrain,cubic\n";
+                   "  LIST: comma-separated subset of mannequin,folded,quads,graded,terrain,cubic,projection\n";
       return 0;
     }
     else
@@ -1981,7 +2405,8 @@ int main(int argc, char** argv)
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::pair<std::string, std::function<void(Context&)>>> parts = {
     {"mannequin", run_mannequin}, {"folded", run_folded}, {"quads", run_quads},
-    {"graded", run_graded},       {"terrain", run_terrain}, {"cubic", run_cubic}};
+    {"graded", run_graded},       {"terrain", run_terrain}, {"cubic", run_cubic},
+    {"projection", run_projection}};
   int failures = 0;
   for(const auto& part : parts)
   {
