@@ -516,8 +516,10 @@ struct Feature_results
   std::vector<Threshold_run> thresholds;
   Feature_mesh fm;
   SMI::Quality_statistics before;
-  std::vector<Feature_case> cases;  // with features, without, only curve vertices, only the others
-  Crease_attribution attribution;   // of the run with features
+  // with features (crease bound on, the default), without, and with features but no crease bound:
+  // only curve vertices, only the others, all
+  std::vector<Feature_case> cases;
+  Crease_attribution attribution; // of the run with features and no crease bound
 };
 
 Feature_results run_feature_mesh(const std::string& name, const std::string& path)
@@ -543,19 +545,24 @@ Feature_results run_feature_mesh(const std::string& name, const std::string& pat
     r.cases.push_back(std::move(c));
   };
   const auto np = CGAL::parameters::number_of_iterations(feature_passes);
+  // The diagnostic runs (cases 2 to 4) turn the crease bound off, to show what
+  // sliding alone leaves to it.
+  auto unbounded = [&](auto fmap) {
+    return SMI::parameters::maximum_crease_change(
+      HUGE_VAL, CGAL::parameters::number_of_iterations(feature_passes).edge_is_constrained_map(fmap));
+  };
   run("features constrained", [&](Mesh& mesh, auto fmap) {
     return SMI::trapezium_drawing(mesh, CGAL::parameters::number_of_iterations(feature_passes).edge_is_constrained_map(fmap));
   });
   run("no features", [&](Mesh& mesh, auto) { return SMI::trapezium_drawing(mesh, np); });
-  run("features; only curve vertices move", [&](Mesh& mesh, auto fmap) {
-    return SMI::trapezium_drawing(curve_vertices, mesh,
-                                  CGAL::parameters::number_of_iterations(feature_passes).edge_is_constrained_map(fmap));
+  run("features, no crease bound; only curve vertices move", [&](Mesh& mesh, auto fmap) {
+    return SMI::trapezium_drawing(curve_vertices, mesh, unbounded(fmap));
   });
-  run("features; only non-curve vertices move", [&](Mesh& mesh, auto fmap) {
-    return SMI::trapezium_drawing(other_vertices, mesh,
-                                  CGAL::parameters::number_of_iterations(feature_passes).edge_is_constrained_map(fmap));
+  run("features, no crease bound; only non-curve vertices move", [&](Mesh& mesh, auto fmap) {
+    return SMI::trapezium_drawing(other_vertices, mesh, unbounded(fmap));
   });
-  r.attribution = attribute_crease_change(r.fm, r.cases[0]);
+  run("features, no crease bound", [&](Mesh& mesh, auto fmap) { return SMI::trapezium_drawing(mesh, unbounded(fmap)); });
+  r.attribution = attribute_crease_change(r.fm, r.cases[4]);
 
   for(double angle : {40.0, 30.0, 20.0})
   {
@@ -566,8 +573,7 @@ Feature_results run_feature_mesh(const std::string& name, const std::string& pat
     t.off_curves = other.role_count[0];
     t.own.result = other.mesh;
     auto fmap = t.own.result.property_map<edge_descriptor, bool>("e:feature").first;
-    t.own.report = SMI::trapezium_drawing(
-      t.own.result, CGAL::parameters::number_of_iterations(feature_passes).edge_is_constrained_map(fmap));
+    t.own.report = SMI::trapezium_drawing(t.own.result, unbounded(fmap));
     measure_feature_case(other, t.own);
     Feature_case main_set;
     main_set.result = t.own.result;
@@ -820,7 +826,7 @@ int run(const std::string& data, const std::string& out, const std::string& comm
   summary.write_csv(out + "/features_summary.csv");
 
   Table attribution;
-  attribution.header = {"mesh", "feature edges changed > 1 deg (features on)", "with 0 / 1 / 2 sliding ends",
+  attribution.header = {"mesh", "feature edges changed > 1 deg (features on, bound off)", "with 0 / 1 / 2 sliding ends",
                         "> 1 deg with only the ends moved", "> 1 deg with only the opposite corners moved",
                         "with an opposite corner on a curve", "main corner on a soft crease",
                         "main corner's face a sliver", "soft-crease edges in the mesh",
@@ -842,7 +848,7 @@ int run(const std::string& data, const std::string& out, const std::string& comm
                        "relative deviation max"};
   for(const Feature_results& r : feature_results)
   {
-    const Feature_case& on = r.cases[0];
+    const Feature_case& on = r.cases[4];
     thresholds.add({r.fm.name, fixed(feature_angle_degrees, 0), count(r.fm.feature_edges), fixed(on.feature_dihedral.max, 3),
                     fixed(on.feature_dihedral.mean, 4), count(on.feature_edges_over_1), fixed(on.feature_dihedral.max, 3),
                     fixed(on.feature_dihedral.mean, 4), count(on.feature_edges_over_1), count(r.fm.role_count[0]),
@@ -865,8 +871,11 @@ int run(const std::string& data, const std::string& out, const std::string& comm
      << "Feature edges: `CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, " << fixed(feature_angle_degrees, 0)
      << ", edge_map)`, i.e. the edges whose faces' normals differ by more than " << fixed(feature_angle_degrees, 0)
      << " degrees. TD runs 5 passes (one call, `number_of_iterations(5)`) with the features given as "
-     << "`edge_is_constrained_map` and without them. Two diagnostic runs keep the features but let only some "
-     << "vertices move (the vertex range of `trapezium_drawing(vertices, mesh, np)`): only the curve vertices "
+     << "`edge_is_constrained_map` (with the package's default crease bound, `maximum_crease_change` = 1 degree: "
+     << "a move that would change the angle between the two faces of a feature edge by more is not made) and "
+     << "without them. Three diagnostic runs keep the features but turn the crease bound off "
+     << "(`maximum_crease_change(HUGE_VAL)`), so that only sliding protects the creases: all vertices move, or "
+     << "only some (the vertex range of `trapezium_drawing(vertices, mesh, np)`): only the curve vertices "
      << "(those on a feature edge; in effect only the sliding ones), or only the others. The dihedral change is "
      << "`|after - before|` of the signed dihedral angle of each edge (`SMI::internal::discrete_geometry`, "
      << "the per-edge values behind `SMI::shape_change()`; taken on the circle, so +179 to -179 degrees is a change "
@@ -887,10 +896,14 @@ int run(const std::string& data, const std::string& out, const std::string& comm
     const Feature_case& off = r.cases[1];
     const Feature_case& curve_only = r.cases[2];
     const Feature_case& others_only = r.cases[3];
+    const Feature_case& no_bound = r.cases[4];
     md << "- **" << r.fm.name << "** (" << r.fm.feature_edges << " feature edges): with features the largest "
        << "change on a feature edge is " << fixed(on.feature_dihedral.max, 3) << " deg (mean "
        << fixed(on.feature_dihedral.mean, 4) << " deg, " << on.feature_edges_over_1 << " edges above 1 deg): the "
-       << "< 1 degree target " << (on.feature_dihedral.max < 1.0 ? "**holds**" : "**fails**") << ". Without "
+       << "< 1 degree target " << (on.feature_dihedral.max < 1.0 ? "**holds**" : "**fails**")
+       << ". With features but without the crease bound: max " << fixed(no_bound.feature_dihedral.max, 3)
+       << " deg (" << no_bound.feature_edges_over_1 << " edges above 1 deg, mean quality "
+       << fixed(no_bound.quality.mean_quality, 4) << "). Without "
        << "features TD rounds the creases by up to " << fixed(off.feature_dihedral.max, 2) << " deg (mean "
        << fixed(off.feature_dihedral.mean, 3) << " deg, " << off.feature_edges_over_1 << " edges above 1 deg). "
        << "Only the curve vertices moving: max " << fixed(curve_only.feature_dihedral.max, 3)
@@ -902,7 +915,8 @@ int run(const std::string& data, const std::string& out, const std::string& comm
        << on.inverted_along_input_reference << " / " << off.inverted_along_input_reference
        << " along the reference normals of the input, the frame of the quality check.\n";
   }
-  md << "\nWhere the creases that still change come from (run with features; a feature edge's dihedral angle "
+  md << "\nWhere the creases that change without the crease bound come from (run with features, bound off; a "
+     << "feature edge's dihedral angle "
      << "depends on its two end vertices and on the opposite corners of its two faces; each is recomputed with "
      << "only the ends, or only the opposite corners, at their new positions):\n\n"
      << attribution.markdown() << "\n";
@@ -914,19 +928,21 @@ int run(const std::string& data, const std::string& out, const std::string& comm
      << "The self-check compares this driver's dihedral angles with the package's.\n\n";
   for(const Feature_results& r : feature_results)
     if(r.attribution.worst.rows.size())
-      md << "Largest crease changes on " << r.fm.name << " (features on; moves in units of h):\n\n"
+      md << "Largest crease changes on " << r.fm.name << " (features on, crease bound off; moves in units of h):\n\n"
          << r.attribution.worst.markdown() << "\n";
-  md << "The same runs (features on) with the features detected at lower angles, so that softer creases are "
+  md << "The same runs (features on, crease bound off) with the features detected at lower angles, so that softer "
+     << "creases are "
      << "constrained too; the change is measured on the edges of each detection and on the 60-degree ones:\n\n"
      << thresholds.markdown() << "\n"
-     << "Why the target fails where it fails:\n\n";
+     << "Why sliding alone does not keep the creases (features on, crease bound off), which is what the crease "
+     << "bound is for:\n\n";
   for(const Feature_results& r : feature_results)
   {
     const Crease_attribution& a = r.attribution;
-    const Feature_case& on = r.cases[0];
+    const Feature_case& on = r.cases[4];
     if(on.feature_dihedral.max < 1.0)
     {
-      md << "- " << r.fm.name << ": the target holds; nothing to explain.\n";
+      md << "- " << r.fm.name << ": sliding alone keeps every crease within 1 degree; nothing to explain.\n";
       continue;
     }
     md << "- **" << r.fm.name << "**: of the " << a.over_1 << " feature edges changed by more than 1 degree, "
