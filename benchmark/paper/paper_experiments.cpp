@@ -868,10 +868,11 @@ void run_mannequin(Context& ctx)
          << "the mean dihedral change is " << compare_word(sd1.dihedral_angle_degrees.mean, 0.652, sd5.dihedral_angle_degrees.mean, 1.75)
          << " (" << fmt(sd1.dihedral_angle_degrees.mean, 2) << " and " << fmt(sd5.dihedral_angle_degrees.mean, 2)
          << "; paper 0.652 and 1.75): removing random noise changes many edges a little. "
-         << "The maximum dihedral change of `shape_change` is near 360 degrees: the signed dihedral angle lies in "
-         << "(-180, 180], and at the model's folded creases and horn tips two faces lie almost back to back, so a "
-         << "tiny move takes the angle from about +179 to about -179 degrees; taken modulo 360 (extra rows, computed by "
-         << "this driver) the largest change is still close to 180 degrees: of the edges whose angle changes by more than "
+         << "The largest dihedral changes (" << fmt(sd1.dihedral_angle_degrees.max, 1) << " and "
+         << fmt(sd5.dihedral_angle_degrees.max, 1) << " degrees after 1 and 5 passes) are single edges at the model's "
+         << "folded creases and horn tips, where two faces lie almost back to back: `shape_change` takes the change of "
+         << "the signed angle, which lies in (-180, 180], around the circle (as the extra rows \"modulo 360\" of this "
+         << "driver do), so a change close to 180 degrees is a face turning over. Of the edges whose angle changes by more than "
          << "60 degrees in 5 passes, " << s[1].large_changes_at_folds << " of " << s[1].large_changes << " (degraded) and "
          << s[3].large_changes_at_folds << " of " << s[3].large_changes << " (as is) touch a face with k < 0 in the start "
          << "mesh: these are folds being undone. The maxima are single edges and vertices and depend on such details "
@@ -1108,7 +1109,7 @@ void run_folded(Context& ctx)
            << "start, " << r.q[1].inverted_faces << " / " << r.q[5].inverted_faces << " / " << r.q[10].inverted_faces
            << " after 1 / 5 / 10 passes measured afresh, " << r.along_start[1] << " / " << r.along_start[5] << " / "
            << r.along_start[10] << " along the start's normals.";
-  ctx.md << " The maximum dihedral changes near 360 degrees have the cause explained under Table 1.\n\n";
+  ctx.md << " The maximum dihedral changes of folded faces have the cause explained under Table 1.\n\n";
   ctx.notes.push_back("folded: " + fmt(seconds_since(start_time), 1) + " s");
 }
 
