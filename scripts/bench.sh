@@ -34,6 +34,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
+script_args="$*"
 committed=0
 subdivisions=3
 scaling=0..4
@@ -118,7 +119,7 @@ if ! "${command[@]}" 2>&1 | tee "$OUT_DIR/run.log"; then
 fi
 
 {
-  echo "Command: \`scripts/bench.sh\` (driver: \`smoother_comparison $MESH --subdivisions $subdivisions --passes $passes --repeats $repeats --scaling $scaling\`)."
+  echo "Command: \`scripts/bench.sh${script_args:+ $script_args}\` (driver: \`smoother_comparison $MESH --subdivisions $subdivisions --passes $passes --repeats $repeats --scaling $scaling\`)."
   echo
   cat "$OUT_DIR/machine.md"
   echo
