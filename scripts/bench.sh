@@ -28,14 +28,19 @@
 # take about 1.5 of them), plus the build; the largest size needs about 2.3 GiB
 # of memory.
 # Environment: BUILD_DIR (default build-bench), JOBS (build jobs, default 2),
-# OUT_DIR, SMI_SKIP_DEPS=1 (as --no-deps).
+# OUT_DIR, SMI_SKIP_DEPS=1 (as --no-deps). Shares its build, extraction and
+# labelling steps with paper.sh and features.sh (scripts/experiments-common.sh).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
+SMI_EXPERIMENT=bench.sh
+# shellcheck source=experiments-common.sh
+source "$ROOT/scripts/experiments-common.sh"
+
 script_args="$*"
-committed=0
+SMI_COMMITTED=0
 subdivisions=3
 scaling=0..4
 passes=5
@@ -43,70 +48,41 @@ repeats=3
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --no-deps) export SMI_SKIP_DEPS=1 ;;
-    --committed) committed=1 ;;
+    --committed) SMI_COMMITTED=1 ;;
     --subdivisions) subdivisions="${2:?--subdivisions needs a value}"; shift ;;
     --scaling) scaling="${2:?--scaling needs A..B}"; shift ;;
     --passes) passes="${2:?--passes needs a value}"; shift ;;
     --repeats) repeats="${2:?--repeats needs a value}"; shift ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"; exit 0 ;;
-    *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
+    *) smi_experiment_fail "unknown option '$1' (see --help)" ;;
   esac
   shift
 done
 
 start=$SECONDS
-# shellcheck source=install-deps.sh
-source "$ROOT/scripts/install-deps.sh"
+smi_experiment_deps
 smi_install_deps libopenmesh-dev
 
 BUILD_DIR="${BUILD_DIR:-build-bench}"
 JOBS="${JOBS:-2}"
 OUT_DIR="${OUT_DIR:-out/bench}"
-DEMO_DATA=/usr/share/doc/libcgal-demo/data.tar.gz
 MESH=mannequin-devil.off
 
-SOURCE_DIR="$ROOT"
-if [[ $committed -eq 1 ]]; then
-  SOURCE_DIR="$BUILD_DIR/source"
-  echo "== git archive HEAD into $SOURCE_DIR"
-  rm -rf "$SOURCE_DIR"
-  mkdir -p "$SOURCE_DIR"
-  git -C "$ROOT" archive HEAD | tar -x -C "$SOURCE_DIR"
-  BUILD_DIR="$BUILD_DIR/build"
-fi
-
-echo "== build smoother_comparison (Release, $BUILD_DIR, -j$JOBS)"
-cmake -S "$SOURCE_DIR" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DSMI_BUILD_BENCHMARKS=ON \
-      -DSMI_BUILD_TESTS=OFF -DSMI_BUILD_EXAMPLES=OFF -DSMI_BUILD_APPS=OFF >/dev/null
-cmake --build "$BUILD_DIR" --parallel "$JOBS" --target smoother_comparison
-driver="$BUILD_DIR/benchmark/smoother_comparison"
-[[ -x "$driver" ]] || { echo "bench.sh: $driver was not built" >&2; exit 1; }
-
-echo "== $MESH from $DEMO_DATA into $OUT_DIR/data"
-[[ -f "$DEMO_DATA" ]] || { echo "bench.sh: $DEMO_DATA is missing (Debian package libcgal-demo)" >&2; exit 1; }
-mkdir -p "$OUT_DIR/data"
-tar -xzf "$DEMO_DATA" -C "$OUT_DIR/data" --strip-components=2 "data/meshes/$MESH"
+smi_experiment_build smoother_comparison benchmark
+driver="$SMI_DRIVER"
+smi_experiment_extract "$OUT_DIR/data" "$MESH"
 rm -f "$OUT_DIR"/{machine,comparison,scaling,targets}.md "$OUT_DIR/RESULTS.md" "$OUT_DIR/run.log"
 
 package_version() {
   dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo "unknown"
 }
 
-commit="unknown commit"
-if c="$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null)"; then
-  commit="commit $c"
-  if [[ $committed -eq 1 ]]; then
-    commit="$commit (built from git archive HEAD)"
-  elif ! git -C "$ROOT" diff --quiet HEAD -- include benchmark 2>/dev/null; then
-    commit="$commit with uncommitted changes in include/ or benchmark/"
-  fi
-fi
 cpu="$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null || true)"
 memory="$(awk '/^MemTotal/ { printf "%.1f GiB", $2 / 1048576; exit }' /proc/meminfo 2>/dev/null || true)"
 {
   echo "Machine: $(nproc) cores online (${cpu:-unknown CPU}), ${memory:-unknown} memory, $(uname -sr);"
   echo "$(g++ --version | head -n 1), CGAL $(package_version libcgal-dev), TBB $(package_version libtbb-dev),"
-  echo "Eigen $(package_version libeigen3-dev), OpenMesh $(package_version libopenmesh-dev); library and driver of $commit;"
+  echo "Eigen $(package_version libeigen3-dev), OpenMesh $(package_version libopenmesh-dev); $(smi_experiment_label) (driver included);"
   echo "run on $(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min)."
 } >"$OUT_DIR/machine.md"
 
