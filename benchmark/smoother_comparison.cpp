@@ -482,6 +482,32 @@ int main(int argc, char** argv)
                           })());
     std::cout << "  TD set-up of a call (0 passes, fastest of " << repeats << "): " << format("%.3f", td_setup) << " s"
               << std::endl;
+    // Phases of one call, seen from outside through the progress callback, which the
+    // engine calls with (pass + 1) / P at the end of every pass (after writing the
+    // positions of that pass back into the mesh, which a call without callback does once).
+    std::vector<double> phases; // start to end of pass 1, then each pass, then the rest
+    {
+      Mesh m = base;
+      using clock = std::chrono::steady_clock;
+      const auto start = clock::now();
+      auto last = start;
+      unsigned next_pass = 0;
+      const std::function<bool(double)> at_progress = [&](double share) {
+        if(next_pass < passes && share == double(next_pass + 1) / double(passes))
+        {
+          const auto now = clock::now();
+          phases.push_back(std::chrono::duration<double>(now - last).count());
+          last = now;
+          ++next_pass;
+        }
+        return true;
+      };
+      SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes).callback(at_progress));
+      phases.push_back(std::chrono::duration<double>(clock::now() - last).count());
+    }
+    std::cout << "  TD phases of one call with a callback (set-up + pass 1, passes 2.., after the last pass):";
+    for(double t : phases) std::cout << " " << format("%.3f", t);
+    std::cout << " s" << std::endl;
 #ifdef CGAL_EIGEN3_ENABLED
     // The jet fits take about a minute on the default size: once each.
     jet_setup = on_copy([](Mesh& m) {
@@ -552,6 +578,14 @@ int main(int argc, char** argv)
     table << "\nSet-up of a TD call (a call with 0 passes: working copy, reference normals, colouring, write-back): "
           << format("%.3f", td_setup) << " s, so about " << format("%.3f", (rows.front().seconds - td_setup) / passes)
           << " s per pass.\n";
+    if(phases.size() == passes + 1)
+    {
+      table << "Phases of one TD call (1 thread, once, with a progress callback: the engine then writes the positions "
+               "back after every pass): set-up and pass 1 "
+            << format("%.3f", phases[0]) << " s";
+      for(unsigned p = 1; p < passes; ++p) table << ", pass " << p + 1 << " " << format("%.3f", phases[p]) << " s";
+      table << ", after the last pass " << format("%.3f", phases[passes]) << " s.\n";
+    }
     if(jet_setup >= 0)
       table << "With `projection(Projection::JET)` the set-up is " << format("%.3f", jet_setup)
             << " s: the jet fits of a call take about " << format("%.3f", jet_setup - td_setup) << " s ("
