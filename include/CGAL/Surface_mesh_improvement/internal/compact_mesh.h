@@ -67,6 +67,26 @@ public:
     position_.resize(index_bound(vertices(pmesh), vim));
     for(vertex_descriptor v : vertices(pmesh)) position_[get(vim, v)] = to_vec3(get(vpm, v));
     const std::size_t face_count = index_bound(faces(pmesh), fim);
+    // One walk when the faces come in index order (Surface_mesh, and every
+    // index map CGAL initialises); otherwise count first, then fill.
+    corner_start_.clear();
+    corner_start_.reserve(face_count + 1);
+    corner_start_.push_back(0);
+    corner_.reserve(3 * face_count);
+    bool in_order = true;
+    for(face_descriptor f : faces(pmesh))
+    {
+      if(std::size_t(get(fim, f)) != corner_start_.size() - 1)
+      {
+        in_order = false;
+        break;
+      }
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, pmesh), pmesh))
+        corner_.push_back(std::uint32_t(get(vim, target(h, pmesh))));
+      corner_start_.push_back(std::uint32_t(corner_.size()));
+    }
+    if(in_order && corner_start_.size() == face_count + 1) return;
+    corner_.clear();
     corner_start_.assign(face_count + 1, 0);
     for(face_descriptor f : faces(pmesh))
       corner_start_[get(fim, f) + 1] = std::uint32_t(halfedges_around_face(halfedge(f, pmesh), pmesh).size());
@@ -87,13 +107,45 @@ public:
   // its two neighbours along the curve: it will move along their chord only.
   std::size_t add_free_vertex(vertex_descriptor v, std::uint32_t curve_a = no_slot, std::uint32_t curve_b = no_slot)
   {
-    curve_.push_back({curve_a, curve_b});
+    Vertex_kind kind;
+    const std::size_t slot = add_and_classify(v, [](halfedge_descriptor) { return false; }, kind);
+    curve_[slot] = {curve_a, curve_b};
+    return slot;
+  }
+
+  // What one walk around a vertex tells about its place on the surface.
+  struct Vertex_kind
+  {
+    bool on_border = false;     // an incoming halfedge is a border halfedge
+    int curve_edges = 0;        // incident edges for which the caller's predicate held
+    std::uint32_t curve[2] = {no_slot, no_slot}; // the other ends (vertex indices) of the first two
+  };
+
+  // Adds `v` as add_free_vertex() does (not on a curve) and, in the same walk
+  // around it, fills `kind`; `is_curve_edge(h)` is asked for each halfedge h
+  // pointing to `v`. A caller that finds `v` should not move takes the record
+  // back with drop_last_free_vertex(). One walk instead of two: at a million
+  // vertices the walks over the face graph are most of the set-up.
+  template <class IsCurveEdge>
+  std::size_t add_and_classify(vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind)
+  {
+    kind = Vertex_kind();
+    curve_.push_back({no_slot, no_slot});
     const std::uint32_t self = std::uint32_t(get(vim_, v));
     const std::size_t first = ring_.values.size();
     bool local = true;
     for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_))
     {
-      if(is_border(h, pmesh_)) continue;
+      if(is_curve_edge(h))
+      {
+        if(kind.curve_edges < 2) kind.curve[kind.curve_edges] = std::uint32_t(get(vim_, source(h, pmesh_)));
+        ++kind.curve_edges;
+      }
+      if(is_border(h, pmesh_))
+      {
+        kind.on_border = true;
+        continue;
+      }
       const std::uint32_t f = std::uint32_t(get(fim_, face(h, pmesh_)));
       star_.values.push_back(f);
       // The face's corners as places in the patch (0: v itself, 1 + k: ring[k]),
@@ -137,6 +189,26 @@ public:
     slot_of_index_[self] = std::uint32_t(free_vertex_.size() - 1);
     return free_vertex_.size() - 1;
   }
+
+  // Takes back the record of the last free vertex added.
+  void drop_last_free_vertex()
+  {
+    const std::size_t slot = free_vertex_.size() - 1;
+    ring_.values.resize(ring_.start[slot]);
+    joined_by_edge_.resize(ring_.start[slot]);
+    ring_.start.pop_back();
+    star_.values.resize(star_.start[slot]);
+    star_corner_.resize(star_.start[slot]);
+    star_.start.pop_back();
+    has_local_star_.pop_back();
+    slot_of_index_[free_index_[slot]] = no_slot;
+    free_vertex_.pop_back();
+    free_index_.pop_back();
+    curve_.pop_back();
+  }
+
+  // Makes the vertex of `slot` slide along the curve through vertex indices `a` and `b`.
+  void set_curve(std::size_t slot, std::uint32_t a, std::uint32_t b) { curve_[slot] = {a, b}; }
 
   // Room for about `free_vertices` free vertices with `ring_entries` ring (and star) entries in all.
   void reserve(std::size_t free_vertices, std::size_t ring_entries)

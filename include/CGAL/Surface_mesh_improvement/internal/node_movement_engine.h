@@ -174,35 +174,31 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     const std::size_t expected = (std::min)(listed, mesh_vertices);
     cm.reserve(expected, expected * (std::size_t(num_halfedges(pmesh)) / mesh_vertices + 1));
   }
+  // Curve edges: feature edges, and border edges when the border may slide.
+  auto is_curve_edge = [&](halfedge_descriptor h) {
+    return get(is_feature, edge(h, pmesh)) || (settings.slide_border && is_border_edge(h, pmesh));
+  };
   for(vertex_descriptor v : vertex_range)
   {
     if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
     if(get(is_constrained, v) || cm.slot_of(v) != Compact::no_slot) continue; // fixed, or listed twice
-    // Curve edges: feature edges, and border edges when the border may slide.
-    // None: the vertex moves on the surface; two: along that curve; else it is a corner and stays.
-    bool on_border = false;
-    std::uint32_t curve[2] = {Compact::no_slot, Compact::no_slot};
-    int curve_edges = 0;
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, pmesh), pmesh))
-    {
-      const bool border_edge = is_border_edge(h, pmesh);
-      on_border = on_border || border_edge;
-      if(get(is_feature, edge(h, pmesh)) || (border_edge && settings.slide_border))
-      {
-        if(curve_edges < 2) curve[curve_edges] = cm.index(source(h, pmesh));
-        ++curve_edges;
-      }
-    }
-    if(on_border && !settings.slide_border) continue;
-    if(curve_edges == 0 && !on_border)
-      cm.add_free_vertex(v);
-    else if(curve_edges == 2)
+    // No curve edge: the vertex moves on the surface; two: along that curve;
+    // one or more than two: it is an end or a junction, and stays; so does a
+    // border vertex unless the border slides.
+    typename Compact::Vertex_kind kind;
+    const std::size_t slot = cm.add_and_classify(v, is_curve_edge, kind);
+    bool keep = !(kind.on_border && !settings.slide_border);
+    if(keep && kind.curve_edges == 2)
     {
       // A curve that turns sharply here has a corner here: it stays.
       const Vec3 p = cm.point(cm.index(v));
-      const Vec3 in = normalized(p - cm.point(curve[0])), out = normalized(cm.point(curve[1]) - p);
-      if(dot(in, out) >= curve_corner_cosine) cm.add_free_vertex(v, curve[0], curve[1]);
+      const Vec3 in = normalized(p - cm.point(kind.curve[0])), out = normalized(cm.point(kind.curve[1]) - p);
+      keep = dot(in, out) >= curve_corner_cosine;
+      if(keep) cm.set_curve(slot, kind.curve[0], kind.curve[1]);
     }
+    else if(keep)
+      keep = kind.curve_edges == 0 && !kind.on_border;
+    if(!keep) cm.drop_last_free_vertex();
   }
   const std::size_t n_free = cm.number_of_free_vertices();
   report.number_of_free_vertices = n_free;
