@@ -51,14 +51,18 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
   Reference_normals result;
   result.normal_of_face.assign(face_count, Vec3());
 
-  std::vector<Vec3> area(face_count), unit(face_count);
+  // The unit normals go straight into the result (a sound face keeps its own);
+  // the vector areas are recomputed where needed, for the rare unsound faces:
+  // at millions of faces, two more arrays of vectors would be most of the
+  // memory a call needs.
+  std::vector<Vec3>& unit = result.normal_of_face;
   Vec3 total_area;
   for(auto f : faces(pmesh))
   {
     const std::uint32_t i = std::uint32_t(get(fim, f));
-    area[i] = cm.vector_area_of(i);
-    unit[i] = normalized(area[i]);
-    total_area += area[i];
+    const Vec3 area = cm.vector_area_of(i);
+    unit[i] = normalized(area);
+    total_area += area;
   }
 
   // Plane test: every vertex within tolerance of the plane of the total vector area.
@@ -98,25 +102,26 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
     sound[i] = dot(n, neighbours) >= 0;
   }
 
+  // An unsound face takes the area-weighted normal of the sound faces around
+  // it; it reads the vector areas of sound faces only (recomputed), so
+  // replacing the unit normals of unsound faces in place is safe.
   for(auto f : faces(pmesh))
   {
     const std::size_t i = get(fim, f);
-    if(sound[i])
-    {
-      result.normal_of_face[i] = unit[i];
-      continue;
-    }
+    if(sound[i]) continue;
     Vec3 from_sound, from_all;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
       for(auto g : CGAL::faces_around_target(h, pmesh))
       {
         if(g == boost::graph_traits<PolygonMesh>::null_face() || g == f) continue;
-        from_all += area[get(fim, g)];
-        if(sound[get(fim, g)]) from_sound += area[get(fim, g)];
+        const std::uint32_t j = std::uint32_t(get(fim, g));
+        const Vec3 area = cm.vector_area_of(j);
+        from_all += area;
+        if(sound[j]) from_sound += area;
       }
     Vec3 n = normalized(from_sound);
     if(n == Vec3()) n = normalized(from_all);
-    if(n == Vec3()) n = normalized(area[i]);
+    if(n == Vec3()) n = normalized(cm.vector_area_of(std::uint32_t(i)));
     result.normal_of_face[i] = n;
   }
   return result;
