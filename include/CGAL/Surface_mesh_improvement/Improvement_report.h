@@ -38,6 +38,10 @@ struct Improvement_report
   /// face area). Counted once per call, when the surfaces are built; 0 without projection
   std::size_t number_of_projection_fallbacks = 0;
 
+  /// of `number_of_projection_fallbacks`, those with no surface at all (the
+  /// plain candidate is used); with `Projection::JET` the rest got a jet of degree 2
+  std::size_t number_of_unprojected_vertices = 0;
+
   /// `true` when a pass gained less mean quality than `minimum_quality_gain` and the smoother stopped
   bool stopped_by_minimum_gain = false;
 

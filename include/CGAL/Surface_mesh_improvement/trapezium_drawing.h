@@ -57,6 +57,7 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
                                                                                prepared, parallel);
     report = run_smoother<ConcurrencyTag>(vertex_range, pmesh, rule, np, /*safety_by_default=*/true);
     report.number_of_projection_fallbacks = rule.number_of_fallbacks();
+    report.number_of_unprojected_vertices = rule.number_of_fallbacks();
   }
 #ifdef CGAL_EIGEN3_ENABLED
   else
@@ -65,6 +66,7 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
                                                                      parallel);
     report = run_smoother<ConcurrencyTag>(vertex_range, pmesh, rule, np, /*safety_by_default=*/true);
     report.number_of_projection_fallbacks = rule.number_of_fallbacks();
+    report.number_of_unprojected_vertices = rule.number_of_unprojected();
   }
 #endif
   return report;

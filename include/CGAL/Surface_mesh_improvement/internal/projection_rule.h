@@ -382,7 +382,10 @@ public:
         kind_[i] = Projection_kind::FALLBACK;
     });
     for(Projection_kind k : kind_)
+    {
       fallbacks_ += k != Projection_kind::NOT_PREPARED && k != Projection_kind::FLAT && k != wanted;
+      unprojected_ += k == Projection_kind::FALLBACK;
+    }
   }
 
   template <class vertex_descriptor, class Compact>
@@ -398,6 +401,8 @@ public:
   // Prepared vertices that did not get a jet of the wanted degree: degree 2
   // instead of 3, or no jet at all.
   std::size_t number_of_fallbacks() const { return fallbacks_; }
+  // Of those, the vertices with no jet at all.
+  std::size_t number_of_unprojected() const { return unprojected_; }
   Projection_kind kind(std::size_t i) const { return kind_[i]; }
   const Local_jet& jet(std::size_t i) const { return jet_[i]; }
 
@@ -407,6 +412,7 @@ private:
   std::vector<Local_jet> jet_;        // by vertex index
   std::vector<Projection_kind> kind_; // by vertex index
   std::size_t fallbacks_ = 0;
+  std::size_t unprojected_ = 0;
 };
 
 #endif // CGAL_EIGEN3_ENABLED
