@@ -11,7 +11,7 @@
 //   --extra-quads FILE  an optional real quad mesh (fandisk_quads.off) for Tables 5-6;
 //                       skipped when absent
 //   --only LIST         comma-separated subset of: mannequin, folded, quads, graded,
-//                       terrain, cubic, projection (issue 9) (default: all)
+//                       terrain, cubic, projection (issue 9), quality (issue 10) (default: all)
 //   --command TEXT      the command line to quote in RESULTS.md (default: scripts/paper.sh)
 //   --label TEXT        what to say about the library code in RESULTS.md (scripts/paper.sh: the commit)
 //
@@ -2346,6 +2346,279 @@ void run_projection(Context& ctx)
   ctx.notes.push_back("projection: " + fmt(seconds_since(start_time), 1) + " s");
 }
 
+// ---------------------------------------------------------------------------
+// Issue 10: TD's gain in mean quality against the best peer that inverts nothing
+
+// k of every face along the reference normals `r` (indexed by face index).
+std::vector<double> face_k_along(const Mesh& m, const Reference_normals& r)
+{
+  std::vector<double> k(m.number_of_faces() + m.number_of_removed_faces(), 0.);
+  for(auto f : m.faces()) k[f.idx()] = face_k(m, f, V3{r[f.idx()].x(), r[f.idx()].y(), r[f.idx()].z()});
+  return k;
+}
+
+void run_quality(Context& ctx)
+{
+  const auto start_time = std::chrono::steady_clock::now();
+  struct Input
+  {
+    std::string name;
+    Mesh start;
+    unsigned passes;
+    std::set<vertex_descriptor> held;
+    bool cubic = false;
+  };
+  std::vector<Input> inputs;
+  inputs.push_back({"plane contour terrain (Section 5.1)", make_terrain(400, 0.04, 0.003, 0.01).mesh, 10, {}});
+  const std::string mannequin_path = ctx.data_dir + "/mannequin-devil.off";
+  if(file_exists(mannequin_path))
+  {
+    const Mesh input = read_mesh(mannequin_path);
+    inputs.push_back({"mannequin-devil.off degraded (1.00 of the shortest edge, seed 20260101)",
+                      degrade(input, 1.0, 20260101, Projector(input)), 5, {}});
+  }
+  else
+    ctx.skipped.push_back("mannequin-devil.off (issue 10: not in " + ctx.data_dir + ")");
+  {
+    Input cubic{"cubic surface, 32 x 32 grid, jitter 0.20, seed 7 (Tables 7-8)", Mesh(), 5, {}};
+    SMI::make_height_field_grid(32, SMI::cubic_surface_height, 0.2, 7, cubic.start);
+    cubic.cubic = true;
+    inputs.push_back(std::move(cubic));
+  }
+  for(const char* file : {"mannequin-devil.off", "armadillo.off", "fandisk.off"})
+  {
+    const std::string path = ctx.data_dir + "/" + file;
+    if(!file_exists(path))
+    {
+      ctx.skipped.push_back(std::string(file) + " (issue 10: not in " + ctx.data_dir + ")");
+      continue;
+    }
+    Input real{std::string(file) + " as is", read_mesh(path), 5, {}};
+    if(std::string(file) == "fandisk.off")
+    {
+      std::set<Mesh::Edge_index> sharp;
+      PMP::detect_sharp_edges(real.start, 30., CGAL::make_boolean_property_map(sharp));
+      for(auto e : sharp) real.held.insert(real.start.vertex(e, 0)), real.held.insert(real.start.vertex(e, 1));
+      real.name += ", vertices of edges sharper than 30 deg held";
+    }
+    inputs.push_back(std::move(real));
+  }
+
+  using Run = std::function<SMI::Improvement_report(Mesh&, unsigned, std::set<vertex_descriptor>&)>;
+  struct Method_column
+  {
+    std::string name;
+    bool peer;       // a peer (else a TD variant)
+    bool diagnostic; // not a candidate for "best": TD without its check
+    Run run;
+  };
+  auto np_of = [](unsigned passes, std::set<vertex_descriptor>& held) {
+    return CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(held)).number_of_iterations(passes);
+  };
+  const SMI::Acceptance relaxed = SMI::Acceptance::RELAXED;
+  std::vector<Method_column> methods = {
+    {"Laplacian", true, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) { return SMI::laplacian_smoothing(m, np_of(p, h)); }},
+    {"smart Laplacian", true, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) { return SMI::smart_laplacian_smoothing(m, np_of(p, h)); }},
+    {"BDS", true, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) { return SMI::back_to_discrete_surface_smoothing(m, np_of(p, h)); }},
+    {"CGAL tangential_relaxation", true, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       PMP::tangential_relaxation(m, np_of(p, h));
+       return SMI::Improvement_report{};
+     }},
+#ifdef SMI_WITH_OPENMESH
+    {"OpenMesh JacobiLaplace (tangential, C0)", true, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       if(!h.empty()) throw std::invalid_argument("held vertices");
+       openmesh_tangential_smoothing(m, p);
+       return SMI::Improvement_report{};
+     }},
+#endif
+    {"TD without the check (diagnostic)", false, true, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(m, np_of(p, h).use_safety_constraints(false));
+     }},
+    {"TD (paper: strict)", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) { return SMI::trapezium_drawing(m, np_of(p, h)); }},
+    {"TD relaxed", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(m, SMI::parameters::acceptance_rule(relaxed, np_of(p, h)));
+     }},
+    {"TD + line search", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(m, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np_of(p, h))));
+     }},
+    {"TD + centroid fallback", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(m, SMI::parameters::centroid_fallback(true, np_of(p, h)));
+     }},
+    {"TD relaxed + centroid fallback", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(m, SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))));
+     }},
+    {"TD relaxed + centroid fallback + line search", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np_of(p, h))))));
+     }},
+  };
+  const SMI::Height_field surface = SMI::Height_field::cubic();
+
+  ctx.md << "## Issue 10: TD's gain in mean quality against the best peer that inverts nothing\n\n"
+         << "Command: `" << ctx.command << "` (this part alone: `" << ctx.driver("quality") << "`).\n\n"
+         << "Each input is smoothed by the peers and by variants of TD, each variant a set of the library's named "
+         << "parameters: `acceptance_rule(Acceptance::RELAXED)`; `step_halvings(3)` with `step_extensions(3)` "
+         << "(*line search*: a refused step is halved up to 3 times, a kept step is doubled up to 3 times while the "
+         << "check passes and the star's mean quality rises); `centroid_fallback(true)` (a vertex whose TD candidate "
+         << "is refused tries the tangential centroid of its edge neighbours through the same check, as the "
+         << "untangling step does for a star holding an inverted face). *TD without the check* is a diagnostic: "
+         << "TD's targets taken as they are. k is `quality_statistics` along the start mesh's reference normals; "
+         << "*turned over* counts the faces with k > 0 in the start and k <= 0 in the result (a sound face "
+         << "inverted): a peer with none *inverts nothing*. *Gain* is the rise of the mean k; *share of the best* "
+         << "is the gain over that of the best peer that inverts nothing. Shape: mean distance of the result's "
+         << "vertices to the start surface (x 1e-3 of the diagonal; `shape_change`), its volume change and its "
+         << "mean vertex normal change; on the cubic surface also E_aver, the mean distance to the analytic "
+         << "surface (checked, as in Table 7). Border vertices (and the held ones) are fixed for every method; "
+         << "OpenMesh cannot hold the fandisk's vertices and is left out there.\n\n";
+
+  Table summary{"issue10_summary", "Issue 10: does TD reach 90 % of the best non-inverting peer's gain in mean k?",
+                {"input", "start mean k", "best peer that inverts nothing (gain)", "paper TD (gain, share)",
+                 "best TD variant (gain, share)", "90 % reached"}, {}};
+  Table diag{"issue10_diagnostics", "Issue 10: what limits paper TD (strict), per input",
+             {"input", "fixed vertices (%)", "refused visits, pass 1 / last (% of free)",
+              "TD without the check: mean k gain / faces turned over", "lowest 1 % of faces after TD touching a fixed vertex (%)",
+              "all faces touching a fixed vertex (%)", "lowest 1 % of faces after TD: mean k"}, {}};
+  for(Input& in : inputs)
+  {
+    const Reference_normals reference = start_reference_normals(in.start);
+    const SMI::Quality_statistics q0 = SMI::quality_statistics(in.start, along(reference));
+    const std::vector<double> k0 = face_k_along(in.start, reference);
+    Table t{"issue10_" + std::to_string(&in - inputs.data()), "Issue 10: " + in.name + ", " + std::to_string(in.passes) +
+                                                             " passes (start: mean k " + fmt(q0.mean_quality, 4) + ", min k " +
+                                                             fmt(q0.min_quality, 3) + ", " + std::to_string(q0.inverted_faces) +
+                                                             " faces with k < 0)",
+            {"method", "mean k (gain)", "share of the best", "min k", "faces with k < 0", "turned over",
+             "mean distance (x 1e-3)", "volume change (%)", "mean normal change (deg)"}, {}};
+    if(in.cubic) t.columns.push_back("E_aver (x 1e-3)");
+    t.columns.push_back("refused visits, last pass (% of free)");
+    struct Outcome
+    {
+      bool ran = false;
+      double gain = 0;
+      std::size_t turned = 0;
+      std::vector<std::string> cells;
+      SMI::Improvement_report report;
+      Mesh mesh;
+    };
+    std::vector<Outcome> out(methods.size());
+    for(std::size_t i = 0; i < methods.size(); ++i)
+    {
+      Mesh m = in.start;
+      try
+      {
+        out[i].report = methods[i].run(m, in.passes, in.held);
+      }
+      catch(const std::invalid_argument&)
+      {
+        continue;
+      }
+      out[i].ran = true;
+      const SMI::Quality_statistics q = SMI::quality_statistics(m, along(reference));
+      const std::vector<double> k = face_k_along(m, reference);
+      for(auto f : m.faces()) out[i].turned += k0[f.idx()] > 0 && !(k[f.idx()] > 0);
+      out[i].gain = q.mean_quality - q0.mean_quality;
+      const SMI::Shape_change s = SMI::shape_change(in.start, m);
+      out[i].cells = {fmt(q.mean_quality, 4) + " (" + (out[i].gain >= 0 ? "+" : "") + fmt(out[i].gain, 4) + ")", "",
+                      fmt(q.min_quality, 3), std::to_string(q.inverted_faces), std::to_string(out[i].turned),
+                      fmt(1e3 * s.relative_deviation.mean, 4), fmt(s.volume_change_percent, 4),
+                      fmt(s.vertex_normal_degrees.mean, 3)};
+      if(in.cubic) out[i].cells.push_back(fmt(1e3 * cubic_errors(m, surface)[9], 3));
+      const auto& r = out[i].report;
+      out[i].cells.push_back(r.rejected_moves_per_pass.empty() || r.number_of_free_vertices == 0
+                               ? std::string("-")
+                               : fmt(100.0 * double(r.rejected_moves_per_pass.back()) / double(r.number_of_free_vertices), 1));
+      out[i].mesh = std::move(m);
+    }
+    // The best peer that inverts nothing, the paper's TD and the best TD variant (among those that invert nothing).
+    std::size_t best_peer = methods.size(), best_td = methods.size(), paper_td = methods.size();
+    for(std::size_t i = 0; i < methods.size(); ++i)
+    {
+      if(!out[i].ran || methods[i].diagnostic) continue;
+      if(methods[i].name == "TD (paper: strict)") paper_td = i;
+      if(out[i].turned != 0) continue;
+      std::size_t& best = methods[i].peer ? best_peer : best_td;
+      if(best == methods.size() || out[i].gain > out[best].gain) best = i;
+    }
+    const double reference_gain = best_peer < methods.size() ? out[best_peer].gain : NA;
+    auto share = [&](std::size_t i) {
+      return std::isnan(reference_gain) || !(reference_gain > 0) ? std::string("-") : fmt(100.0 * out[i].gain / reference_gain, 0) + " %";
+    };
+    for(std::size_t i = 0; i < methods.size(); ++i)
+    {
+      if(!out[i].ran) continue;
+      out[i].cells[1] = methods[i].peer ? (i == best_peer ? "(best peer)" : "-") : share(i);
+      std::vector<std::string> row{i == best_peer || i == best_td ? "**" + methods[i].name + "**" : methods[i].name};
+      row.insert(row.end(), out[i].cells.begin(), out[i].cells.end());
+      t.rows.push_back(row);
+    }
+    ctx.table(t);
+    auto gain_and_share = [&](std::size_t i) {
+      return i < methods.size() ? methods[i].name + " (" + fmt(out[i].gain, 4) + ", " + share(i) + ")" : std::string("-");
+    };
+    const bool reached = best_td < methods.size() && reference_gain > 0 && out[best_td].gain >= 0.9 * reference_gain;
+    summary.rows.push_back({in.name, fmt(q0.mean_quality, 4),
+                            best_peer < methods.size() ? methods[best_peer].name + " (" + fmt(reference_gain, 4) + ")" : "-",
+                            gain_and_share(paper_td), gain_and_share(best_td),
+                            best_td < methods.size() && !(reference_gain > 0) ? "yes (no peer gains)" : reached ? "yes" : "no"});
+
+    // Diagnostics of paper TD.
+    if(paper_td < methods.size())
+    {
+      std::size_t live = 0;
+      std::vector<char> fixed(in.start.number_of_vertices() + in.start.number_of_removed_vertices(), 0);
+      for(auto v : in.start.vertices())
+      {
+        if(in.start.is_isolated(v)) continue;
+        ++live;
+        fixed[v.idx()] = in.start.is_border(v) || in.held.count(v);
+      }
+      const SMI::Improvement_report& r = out[paper_td].report;
+      const Mesh& m = out[paper_td].mesh;
+      const std::vector<double> k = face_k_along(m, reference);
+      std::vector<std::pair<double, face_descriptor>> order;
+      std::size_t touching_all = 0;
+      auto touches_fixed = [&](face_descriptor f) {
+        for(auto v : vertices_around_face(m.halfedge(f), m))
+          if(fixed[v.idx()]) return true;
+        return false;
+      };
+      for(auto f : m.faces())
+      {
+        order.push_back({k[f.idx()], f});
+        touching_all += touches_fixed(f);
+      }
+      std::sort(order.begin(), order.end());
+      const std::size_t lowest = std::max<std::size_t>(1, order.size() / 100);
+      std::size_t touching_low = 0;
+      double low_mean = 0;
+      for(std::size_t j = 0; j < lowest; ++j)
+      {
+        touching_low += touches_fixed(order[j].second);
+        low_mean += order[j].first;
+      }
+      const double free_count = double(std::max<std::size_t>(r.number_of_free_vertices, 1));
+      std::size_t unchecked = methods.size();
+      for(std::size_t i = 0; i < methods.size(); ++i)
+        if(methods[i].diagnostic && out[i].ran) unchecked = i;
+      diag.rows.push_back({in.name, fmt(100.0 * double(live - r.number_of_free_vertices) / double(std::max<std::size_t>(live, 1)), 1),
+                           fmt(100.0 * double(r.rejected_moves_per_pass.front()) / free_count, 1) + " / " +
+                             fmt(100.0 * double(r.rejected_moves_per_pass.back()) / free_count, 1),
+                           unchecked < methods.size() ? fmt(out[unchecked].gain, 4) + " / " + std::to_string(out[unchecked].turned) : "-",
+                           fmt(100.0 * double(touching_low) / double(lowest), 1),
+                           fmt(100.0 * double(touching_all) / double(std::max<std::size_t>(order.size(), 1)), 1),
+                           fmt(low_mean / double(lowest), 3)});
+    }
+  }
+  ctx.table(summary);
+  ctx.table(diag);
+  ctx.notes.push_back("quality: " + fmt(seconds_since(start_time), 1) + " s");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -2386,7 +2659,7 @@ int main(int argc, char** argv)
     else if(a == "-h" || a == "--help")
     {
       std::cout << "usage: paper_experiments --data DIR --out DIR [--extra-quads FILE] [--only LIST] [--command TEXT] [--label TEXT]\n"
-                   "  LIST: comma-separated subset of mannequin,folded,quads,graded,terrain,cubic,projection\n";
+                   "  LIST: comma-separated subset of mannequin,folded,quads,graded,terrain,cubic,projection,quality\n";
       return 0;
     }
     else
@@ -2406,7 +2679,7 @@ int main(int argc, char** argv)
   const std::vector<std::pair<std::string, std::function<void(Context&)>>> parts = {
     {"mannequin", run_mannequin}, {"folded", run_folded}, {"quads", run_quads},
     {"graded", run_graded},       {"terrain", run_terrain}, {"cubic", run_cubic},
-    {"projection", run_projection}};
+    {"projection", run_projection}, {"quality", run_quality}};
   int failures = 0;
   for(const auto& part : parts)
   {

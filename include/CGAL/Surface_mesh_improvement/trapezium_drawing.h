@@ -161,6 +161,21 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamType{unsigned int}
  *     \cgalParamDefault{`0`}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{step_extensions}
+ *     \cgalParamDescription{(package parameter) line search: once a step is kept, how many times it is doubled and
+ *                           tried again; a longer step replaces the kept one while it passes the quality check and
+ *                           the bounds and raises the mean quality of the faces around the vertex further}
+ *     \cgalParamType{unsigned int}
+ *     \cgalParamDefault{`0` (the paper's behaviour)}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{centroid_fallback}
+ *     \cgalParamDescription{(package parameter) whether a vertex whose TD candidate (and its shorter steps) is
+ *                           refused tries the centroid of its edge neighbours, moved in the tangent plane of its star,
+ *                           through the same check; without it only a star holding a non-positive face does (untangling)}
+ *     \cgalParamType{Boolean}
+ *     \cgalParamDefault{`false` (the paper's behaviour)}
+ *     \cgalParamExtra{The fallback is judged like any candidate, so no face that was positive becomes non-positive.}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{maximum_deviation}
  *     \cgalParamDescription{(package parameters `maximum_deviation`, `maximum_relative_deviation`) a bound on the
  *                           distance of every vertex to the input surface, absolute or relative to the bounding-box

@@ -51,6 +51,14 @@ struct Engine_settings
   double minimum_quality_gain = -HUGE_VAL; // per pass, in mean star quality
   bool slide_border = false;
   double maximum_crease_change_degrees = 1.0; // of the angle between the two faces of every feature edge
+  // Issue 10. When the rule's candidate (and its halvings) is refused, try the
+  // tangential centroid of the edge neighbours through the same check for
+  // every vertex, not only for a star holding a non-positive face.
+  bool centroid_fallback = false;
+  // Line search: once a step is kept, steps 2, 4, ... times as long along the
+  // same direction are tried, and each is kept while it passes the check and
+  // raises the mean quality of the star further.
+  unsigned int step_extensions = 0;
 };
 
 // The smallest quality RELAXED acceptance may bring a star down to.
@@ -486,12 +494,49 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       }
       return false;
     };
-    if(!try_towards(decision.candidate) && settings.use_safety_constraints && decision.old_min_quality <= 0 &&
-       !cm.on_curve(slot))
+    // Line search (issue 10): longer steps along the kept one, while the mean of the star rises.
+    auto extend = [&]() {
+      if(settings.step_extensions == 0 || !settings.use_safety_constraints || !decision.accepted) return;
+      const Vec3 kept = decision.candidate;
+      const Vec3 step = kept - decision.old_position;
+      const Move_decision kept_decision = decision;
+      double best_sum = 0;
+      for(std::size_t j = 0; j < star.size(); ++j) best_sum += after[j];
+      std::vector<double> trial(star.size());
+      Vec3 best = kept;
+      Move_decision best_decision = kept_decision;
+      double factor = 1;
+      for(unsigned int e = 0; e < settings.step_extensions; ++e)
+      {
+        factor *= 2;
+        const Vec3 tried = decision.old_position + step * factor;
+        cm.set_point(self, tried);
+        if(patch) patch[0] = tried;
+        if(((bound_deviation || bound_normals) && !within_bounds(slot)) || !keeps_creases(slot)) break;
+        Move_decision d = kept_decision;
+        if(!passes_quality_check(slot, star, patch, d, trial.data())) break;
+        double sum = 0;
+        for(double q : trial) sum += q;
+        if(!(sum > best_sum)) break;
+        best_sum = sum;
+        best = tried;
+        best_decision = d;
+        std::copy(trial.begin(), trial.end(), after);
+      }
+      cm.set_point(self, best);
+      if(patch) patch[0] = best;
+      decision = best_decision;
+      decision.candidate = best;
+      decision.accepted = true;
+    };
+    if(try_towards(decision.candidate))
+      extend();
+    else if(settings.use_safety_constraints && (decision.old_min_quality <= 0 || settings.centroid_fallback) &&
+            !cm.on_curve(slot))
     {
       // Untangling: the star holds an inverted or degenerate face and the rule's
       // candidate did not help it; the centroid of the edge neighbours often
-      // does. Only its tangential part is taken (the plane of the mean reference
+      // does. With `centroid_fallback` (issue 10) every refused vertex tries it. Only its tangential part is taken (the plane of the mean reference
       // normal of the star), so that untangling does not pull the vertex off the surface.
       Vec3 centroid, normal;
       std::size_t count = 0;
@@ -506,7 +551,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       if(count > 0)
       {
         const Vec3 move = centroid * (1.0 / double(count)) - decision.old_position;
-        try_towards(decision.old_position + move - normal * dot(move, normal));
+        if(try_towards(decision.old_position + move - normal * dot(move, normal))) extend();
       }
     }
     if(decision.accepted)

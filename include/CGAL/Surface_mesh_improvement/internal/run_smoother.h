@@ -90,6 +90,8 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
   settings.slide_border = choose_parameter(get_parameter(np, smi_np::slide_border_t()), false);
   settings.maximum_crease_change_degrees =
     choose_parameter(get_parameter(np, smi_np::maximum_crease_change_t()), 1.0);
+  settings.centroid_fallback = choose_parameter(get_parameter(np, smi_np::centroid_fallback_t()), false);
+  settings.step_extensions = choose_parameter(get_parameter(np, smi_np::step_extensions_t()), 0u);
 
   return move_nodes(vertex_range, pmesh, vpm, is_constrained, is_feature, vim, fim, gt, rule, settings);
 }
