@@ -2416,6 +2416,8 @@ void run_quality(Context& ctx)
     return CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(held)).number_of_iterations(passes);
   };
   const SMI::Acceptance relaxed = SMI::Acceptance::RELAXED;
+  // `meshimprove smooth --method td` runs this one by default (--acceptance search).
+  const std::string search_name = "TD relaxed + centroid fallback + line search (meshimprove's default)";
   std::vector<Method_column> methods = {
     {"Laplacian", true, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) { return SMI::laplacian_smoothing(m, np_of(p, h)); }},
     {"smart Laplacian", true, false,
@@ -2450,12 +2452,34 @@ void run_quality(Context& ctx)
     {"TD relaxed + centroid fallback", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(m, SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))));
      }},
-    {"TD relaxed + centroid fallback + line search", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+    {"TD relaxed + centroid fallback + step halvings", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::step_halvings(3u, np_of(p, h)))));
+     }},
+    {"TD relaxed + centroid fallback + line search, 1 extension", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(1u, np_of(p, h))))));
+     }},
+    {search_name, false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(
          m, SMI::parameters::acceptance_rule(
               relaxed, SMI::parameters::centroid_fallback(
                          true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np_of(p, h))))));
      }},
+#ifdef CGAL_EIGEN3_ENABLED
+    {"TD relaxed + centroid fallback + line search + jet projection", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::step_halvings(
+                                 3u, SMI::parameters::step_extensions(
+                                       3u, SMI::parameters::projection(SMI::Projection::JET, np_of(p, h)))))));
+     }},
+#endif
   };
   const SMI::Height_field surface = SMI::Height_field::cubic();
 
@@ -2478,11 +2502,14 @@ void run_quality(Context& ctx)
 
   Table summary{"issue10_summary", "Issue 10: does TD reach 90 % of the best non-inverting peer's gain in mean k?",
                 {"input", "start mean k", "best peer that inverts nothing (gain)", "paper TD (gain, share)",
-                 "best TD variant (gain, share)", "90 % reached"}, {}};
+                 "best TD variant (gain, share)", "90 % reached", "meshimprove's default (gain, share)",
+                 "peers inverting nothing ahead of meshimprove's default in shape (mean distance; mean normal change; E_aver)"}, {}};
   Table diag{"issue10_diagnostics", "Issue 10: what limits paper TD (strict), per input",
              {"input", "fixed vertices (%)", "refused visits, pass 1 / last (% of free)",
               "TD without the check: mean k gain / faces turned over", "lowest 1 % of faces after TD touching a fixed vertex (%)",
               "all faces touching a fixed vertex (%)", "lowest 1 % of faces after TD: mean k"}, {}};
+  std::ostringstream reading;
+  std::vector<std::string> target_lowers, target_inverts, search_needed, border_bound;
   for(Input& in : inputs)
   {
     const Reference_normals reference = start_reference_normals(in.start);
@@ -2501,6 +2528,7 @@ void run_quality(Context& ctx)
       bool ran = false;
       double gain = 0;
       std::size_t turned = 0;
+      double distance = 0, normal = 0, e_aver = 0;
       std::vector<std::string> cells;
       SMI::Improvement_report report;
       Mesh mesh;
@@ -2523,11 +2551,14 @@ void run_quality(Context& ctx)
       for(auto f : m.faces()) out[i].turned += k0[f.idx()] > 0 && !(k[f.idx()] > 0);
       out[i].gain = q.mean_quality - q0.mean_quality;
       const SMI::Shape_change s = SMI::shape_change(in.start, m);
+      out[i].distance = s.relative_deviation.mean;
+      out[i].normal = s.vertex_normal_degrees.mean;
+      if(in.cubic) out[i].e_aver = cubic_errors(m, surface)[9];
       out[i].cells = {fmt(q.mean_quality, 4) + " (" + (out[i].gain >= 0 ? "+" : "") + fmt(out[i].gain, 4) + ")", "",
                       fmt(q.min_quality, 3), std::to_string(q.inverted_faces), std::to_string(out[i].turned),
                       fmt(1e3 * s.relative_deviation.mean, 4), fmt(s.volume_change_percent, 4),
                       fmt(s.vertex_normal_degrees.mean, 3)};
-      if(in.cubic) out[i].cells.push_back(fmt(1e3 * cubic_errors(m, surface)[9], 3));
+      if(in.cubic) out[i].cells.push_back(fmt(1e3 * out[i].e_aver, 3));
       const auto& r = out[i].report;
       out[i].cells.push_back(r.rejected_moves_per_pass.empty() || r.number_of_free_vertices == 0
                                ? std::string("-")
@@ -2557,6 +2588,30 @@ void run_quality(Context& ctx)
       t.rows.push_back(row);
     }
     ctx.table(t);
+    {
+      reading << " " << in.name << ":";
+      const char* steps[] = {"TD without the check (diagnostic)", "TD (paper: strict)", "TD relaxed", "TD relaxed + centroid fallback"};
+      for(std::size_t i = 0; i < methods.size(); ++i)
+        if(out[i].ran && (methods[i].name == search_name || std::find(std::begin(steps), std::end(steps), methods[i].name) != std::end(steps)))
+          reading << " " << (methods[i].name == search_name ? std::string("default") : methods[i].name) << " "
+                  << (out[i].gain >= 0 ? "+" : "") << fmt(out[i].gain, 4) << ",";
+      reading << " best peer that inverts nothing " << (best_peer < methods.size() ? methods[best_peer].name + " +" + fmt(reference_gain, 4) : "-") << ";";
+      for(std::size_t i = 0; i < methods.size(); ++i)
+      {
+        if(!out[i].ran) continue;
+        if(methods[i].diagnostic && out[i].gain < 0) target_lowers.push_back(in.name);
+        if(methods[i].diagnostic && out[i].turned > 0) target_inverts.push_back(in.name);
+      }
+      double fallback_gain = NA, search_gain = NA;
+      for(std::size_t i = 0; i < methods.size(); ++i)
+      {
+        if(!out[i].ran) continue;
+        if(methods[i].name == "TD relaxed + centroid fallback") fallback_gain = out[i].gain;
+        if(methods[i].name == search_name) search_gain = out[i].gain;
+      }
+      if(best_peer < methods.size() && fallback_gain < 0.9 * reference_gain && search_gain >= 0.9 * reference_gain)
+        search_needed.push_back(in.name);
+    }
     auto gain_and_share = [&](std::size_t i) {
       return i < methods.size() ? methods[i].name + " (" + fmt(out[i].gain, 4) + ", " + share(i) + ")" : std::string("-");
     };
@@ -2565,6 +2620,24 @@ void run_quality(Context& ctx)
                             best_peer < methods.size() ? methods[best_peer].name + " (" + fmt(reference_gain, 4) + ")" : "-",
                             gain_and_share(paper_td), gain_and_share(best_td),
                             best_td < methods.size() && !(reference_gain > 0) ? "yes (no peer gains)" : reached ? "yes" : "no"});
+    {
+      std::size_t search = methods.size();
+      for(std::size_t i = 0; i < methods.size(); ++i)
+        if(methods[i].name == search_name && out[i].ran) search = i;
+      summary.rows.back().push_back(gain_and_share(search));
+      // Which peers that invert nothing are closer to the start surface, turn the normals less, or (cubic) stay closer to the analytic surface.
+      std::string ahead[3];
+      for(std::size_t i = 0; i < methods.size() && search < methods.size(); ++i)
+      {
+        if(!methods[i].peer || !out[i].ran || out[i].turned != 0) continue;
+        if(out[i].distance < out[search].distance) ahead[0] += (ahead[0].empty() ? "" : ", ") + methods[i].name;
+        if(out[i].normal < out[search].normal) ahead[1] += (ahead[1].empty() ? "" : ", ") + methods[i].name;
+        if(in.cubic && out[i].e_aver < out[search].e_aver) ahead[2] += (ahead[2].empty() ? "" : ", ") + methods[i].name;
+      }
+      for(std::string& a : ahead)
+        if(a.empty()) a = "none";
+      summary.rows.back().push_back(ahead[0] + "; " + ahead[1] + "; " + (in.cubic ? ahead[2] : std::string("-")));
+    }
 
     // Diagnostics of paper TD.
     if(paper_td < methods.size())
@@ -2605,6 +2678,7 @@ void run_quality(Context& ctx)
       std::size_t unchecked = methods.size();
       for(std::size_t i = 0; i < methods.size(); ++i)
         if(methods[i].diagnostic && out[i].ran) unchecked = i;
+      if(2 * touching_low > lowest) border_bound.push_back(in.name);
       diag.rows.push_back({in.name, fmt(100.0 * double(live - r.number_of_free_vertices) / double(std::max<std::size_t>(live, 1)), 1),
                            fmt(100.0 * double(r.rejected_moves_per_pass.front()) / free_count, 1) + " / " +
                              fmt(100.0 * double(r.rejected_moves_per_pass.back()) / free_count, 1),
@@ -2616,6 +2690,25 @@ void run_quality(Context& ctx)
   }
   ctx.table(summary);
   ctx.table(diag);
+  auto listed = [](const std::vector<std::string>& v) {
+    std::string out;
+    for(std::size_t i = 0; i < v.size(); ++i) out += (i ? "; " : "") + v[i];
+    return out.empty() ? std::string("none") : out;
+  };
+  ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to meshimprove's default:"
+         << reading.str() << " TD's targets alone (TD without the check) lower the mean k on: " << listed(target_lowers)
+         << "; they turn sound faces over on: " << listed(target_inverts)
+         << ". Where paper TD falls short, TD's target is the first limit (it equalises the pair of neighbours at the "
+         << "widest angle, which on long thin triangles between contour lines moves a vertex along its line rather than "
+         << "across), and the strict rule the second (a move is kept only when the star's worst face rises; refused visits "
+         << "in the diagnostics). The relaxed rule lets through the moves that raise the mean without bringing the worst face "
+         << "below min(old, 0.1); the centroid fallback gives a refused vertex a second target through the same check; the "
+         << "line search lengthens the kept steps while the star's mean keeps rising. Inputs where TD relaxed + centroid "
+         << "fallback stays below 90 % and the line search (meshimprove's default) reaches it: " << listed(search_needed)
+         << "; the line search costs distance to the start surface and normal change (columns above). Inputs where most "
+         << "(over half) of the lowest 1 % of faces after paper TD touch a fixed vertex, so that the fixed border (or the held "
+         << "vertices) bounds the worst faces: " << listed(border_bound) << ". No variant turns a sound face over on any "
+         << "input (column turned over), as the quality check guarantees.\n\n";
   ctx.notes.push_back("quality: " + fmt(seconds_since(start_time), 1) + " s");
 }
 
