@@ -25,7 +25,8 @@ add_executable(smi_tests
   test_parallel_and_compact.cpp
   test_engine_options.cpp
   test_projection.cpp
-  test_properties.cpp)
+  test_properties.cpp
+  test_quality_variants.cpp)
 target_link_libraries(smi_tests PRIVATE CGAL::Surface_mesh_improvement GTest::gtest_main)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(smi_tests PRIVATE CGAL::TBB_support)

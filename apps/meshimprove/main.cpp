@@ -84,6 +84,10 @@ const char* const formats_help =
 unsigned int default_thread_count() { return (std::max)(1u, std::thread::hardware_concurrency()); }
 
 constexpr std::uint64_t max_thread_count = 4096;
+// `--acceptance search` (issue 10): the line search of the default of --method td,
+// chosen with benchmark/paper/paper_experiments --only quality (RESULTS.md, issue 10).
+constexpr unsigned int search_step_halvings = 3;
+constexpr unsigned int search_step_extensions = 3;
 
 #ifdef CGAL_LINKED_WITH_TBB
 constexpr bool has_threads = true;
@@ -220,9 +224,12 @@ void print_smooth_help(std::ostream& os)
         "Control of the moves (every method; each is off unless given):\n";
   const std::pair<const char*, const char*> move_controls[] = {
     {"--acceptance A",
-     "when the quality check keeps a move: strict (the default, the paper's rule: the smallest quality of the faces "
-     "around the vertex strictly rises) or relaxed (that smallest quality may fall, but not below min(its old value, "
-     "0.1), and the mean quality of those faces strictly rises): more moves are kept, and still no face that was not "
+     "when the quality check keeps a move: strict (the paper's rule, the default of every method but td: the smallest "
+     "quality of the faces around the vertex strictly rises), relaxed (that smallest quality may fall, but not below "
+     "min(its old value, 0.1), and the mean quality of those faces strictly rises: more moves are kept) or search "
+     "(the default of td: relaxed, and a vertex whose candidate is refused tries the tangential centroid of its "
+     "neighbours, and a kept step is halved up to 3 times when refused and doubled up to 3 times while the mean "
+     "quality of its faces rises; --step-halvings overrides the 3 halvings). With each, no face that was not "
      "inverted becomes inverted"},
     {"--step-halvings N", "when a move is refused, try 1/2, 1/4, ... of it, up to N times, and keep the first that "
                           "passes; N in 0..64, default 0 (no step control)"},
@@ -266,9 +273,9 @@ void print_smooth_help(std::ostream& os)
     os << wrapped(m.description, name, std::string(24, ' '));
   }
   os << "\n"
-        "With the quality check, a vertex moves only when the smallest signed quality of\n"
-        "the faces around it strictly rises (see --acceptance), so a face that was not\n"
-        "inverted is never inverted. The methods without it may invert faces. The\n"
+        "With the quality check, a vertex moves only when the faces around it get better\n"
+        "(see --acceptance) and none of them that was not inverted becomes inverted, so a\n"
+        "face that was not inverted is never inverted. The methods without it may invert faces. The\n"
         "angle-based methods take triangle meshes only (exit code 3 otherwise).\n"
         "\n"
         "Unless --quiet, prints the vertices moved in each pass (and the moves the\n"
@@ -889,15 +896,24 @@ int run_smooth(const std::vector<std::string>& args)
       : default_thread_count();
   const bool quiet = arguments.has("--quiet");
 
-  if(const auto a = arguments.value("--acceptance"))
+  // `search` (issue 10), the default of --method td: the relaxed rule, the
+  // centroid fallback for every refused vertex and a line search along the
+  // method's direction; `strict` is the paper's rule alone. The other methods
+  // keep `strict` as their default.
+  const std::string acceptance = arguments.value("--acceptance").value_or(method_name == "td" ? "search" : "strict");
+  if(acceptance == "strict")
+    options.acceptance = SMI::Acceptance::STRICT;
+  else if(acceptance == "relaxed")
+    options.acceptance = SMI::Acceptance::RELAXED;
+  else if(acceptance == "search")
   {
-    if(*a == "strict")
-      options.acceptance = SMI::Acceptance::STRICT;
-    else if(*a == "relaxed")
-      options.acceptance = SMI::Acceptance::RELAXED;
-    else
-      throw usage_error(command, "option '--acceptance' needs strict or relaxed, got '" + *a + "'");
+    options.acceptance = SMI::Acceptance::RELAXED;
+    options.centroid_fallback = true;
+    options.step_halvings = search_step_halvings;
+    options.step_extensions = search_step_extensions;
   }
+  else
+    throw usage_error(command, "option '--acceptance' needs strict, relaxed or search, got '" + acceptance + "'");
   if(const auto n = arguments.value("--step-halvings"))
     options.step_halvings = static_cast<unsigned int>(parse_integer(*n, "--step-halvings", 0, 64, command));
   const std::optional<double> max_deviation =
@@ -1057,7 +1073,11 @@ int run_smooth(const std::vector<std::string>& args)
   // The move controls given, as the library got them.
   std::vector<std::string> settings;
   if(arguments.has("--acceptance"))
-    settings.push_back(std::string("acceptance ") + (options.acceptance == SMI::Acceptance::STRICT ? "strict" : "relaxed"));
+    settings.push_back("acceptance " + acceptance +
+                       (acceptance == "search" ? " (relaxed, centroid fallback, " + std::to_string(options.step_halvings) +
+                                                   " step halvings, " + std::to_string(options.step_extensions) +
+                                                   " step extensions)"
+                                               : std::string()));
   if(arguments.has("--step-halvings")) settings.push_back("step halvings " + std::to_string(options.step_halvings));
   if(max_deviation)
     settings.push_back("max deviation " + number_text(*max_deviation) + " of the diagonal (" +
@@ -1085,7 +1105,7 @@ int run_smooth(const std::vector<std::string>& args)
     std::vector<std::string> idle;
     if(arguments.has("--acceptance")) idle.push_back("--acceptance");
     if(arguments.has("--min-gain")) idle.push_back("--min-gain");
-    if(options.step_halvings > 0 && !bounded) idle.push_back("--step-halvings");
+    if(arguments.has("--step-halvings") && options.step_halvings > 0 && !bounded) idle.push_back("--step-halvings");
     if(!idle.empty())
     {
       std::string text;
@@ -1109,6 +1129,9 @@ int run_smooth(const std::vector<std::string>& args)
     }
   }
   if(options.step_halvings > 0) os << "  moves kept after step halving: " << report.moves_after_step_halving << "\n";
+  if(method->quality_check && acceptance == "search" && !arguments.has("--acceptance"))
+    os << "  acceptance search (td's default: relaxed rule, centroid fallback, line search; --acceptance strict "
+          "gives the paper's rule)\n";
   if(arguments.has("--project"))
     os << "  projection " << projection_name(options.projection) << ": " << report.number_of_projection_fallbacks
        << " of " << report.number_of_free_vertices << " free vertices fell back (" << projection_fallback_meaning(options.projection)

@@ -39,6 +39,8 @@ struct Smoothing_options
   unsigned int iterations = 1;                       // --iterations
   SMI::Acceptance acceptance = SMI::Acceptance::STRICT; // --acceptance
   unsigned int step_halvings = 0;                    // --step-halvings
+  bool centroid_fallback = false;                    // --acceptance search (issue 10)
+  unsigned int step_extensions = 0;                  // --acceptance search: the line search's longer steps
   double maximum_relative_deviation = HUGE_VAL;      // --max-deviation, relative to the bounding-box diagonal
   // --max-deviation again, made absolute with the diagonal of the vertices on a
   // face (the box `compare` divides by); HUGE_VAL unless the input has isolated
@@ -78,6 +80,10 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
     CGAL::parameters::number_of_iterations(o.iterations).edge_is_constrained_map(o.feature_edges).callback(o.callback);
   const auto np = P::acceptance_rule(
     o.acceptance,
+    P::centroid_fallback(
+      o.centroid_fallback,
+    P::step_extensions(
+      o.step_extensions,
     P::step_halvings(
       o.step_halvings,
       P::maximum_relative_deviation(
@@ -90,7 +96,7 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
               o.minimum_quality_gain,
               P::slide_border(
                 o.slide_border,
-                P::maximum_crease_change(o.maximum_crease_change, P::projection(o.projection, cgal_parameters)))))))));
+                P::maximum_crease_change(o.maximum_crease_change, P::projection(o.projection, cgal_parameters)))))))))));
   return smoother(mesh, np);
 }
 

@@ -984,7 +984,7 @@ std::string plane_with_jittered_border_off(int n)
   return grid_off(n, points);
 }
 
-const char* const move_controls[] = {"--acceptance relaxed", "--acceptance strict", "--step-halvings 3",
+const char* const move_controls[] = {"--acceptance relaxed", "--acceptance strict", "--acceptance search", "--step-halvings 3",
                                      "--step-halvings 0",    "--max-deviation 0.01", "--max-normal-change 5",
                                      "--min-gain 0.001",     "--slide-border",       "--sharp-angle 45"};
 
@@ -1121,14 +1121,14 @@ TEST_F(Cli, StepHalvingKeepsShortenedMoves)
 {
   ok("generate cubic " + q(file("grid.off")));
   const std::string summary =
-    ok("smooth --iterations 5 --step-halvings 3 " + q(file("grid.off")) + " " + q(file("halved.off")));
+    ok("smooth --iterations 5 --acceptance strict --step-halvings 3 " + q(file("grid.off")) + " " + q(file("halved.off")));
   EXPECT_GT(summary_count(summary, "moves kept after step halving: "), 0) << summary;
   EXPECT_LE(summary_number(summary, "inverted faces", true), summary_number(summary, "inverted faces", false)) << summary;
   // Along the output's own reference normals too.
   EXPECT_LE(parse_quality_json(ok("quality --json " + q(file("halved.off")))).inverted_faces,
             parse_quality_json(ok("quality --json " + q(file("grid.off")))).inverted_faces);
-  // Without it, no such line, and another result.
-  const std::string plain = ok("smooth --iterations 5 " + q(file("grid.off")) + " " + q(file("plain.off")));
+  // Without it (the paper's rule alone), no such line, and another result.
+  const std::string plain = ok("smooth --iterations 5 --acceptance strict " + q(file("grid.off")) + " " + q(file("plain.off")));
   EXPECT_EQ(plain.find("step halving"), std::string::npos) << plain;
   EXPECT_NE(read_file(file("halved.off")), read_file(file("plain.off")));
 }
@@ -1223,9 +1223,20 @@ TEST_F(Cli, RelaxedAcceptanceGainsAtLeastAsMuchAsStrict)
     ok("smooth --iterations 5 --acceptance strict " + q(file("grid.off")) + " " + q(file("strict.off")));
   const std::string relaxed =
     ok("smooth --iterations 5 --acceptance relaxed " + q(file("grid.off")) + " " + q(file("relaxed.off")));
-  // strict is the default.
+  // search is td's default (issue 10), strict another result.
+  const std::string search =
+    ok("smooth --iterations 5 --acceptance search " + q(file("grid.off")) + " " + q(file("search.off")));
   ok("smooth --quiet --iterations 5 " + q(file("grid.off")) + " " + q(file("default.off")));
-  EXPECT_TRUE(read_file(file("default.off")) == read_file(file("strict.off")));
+  EXPECT_TRUE(read_file(file("default.off")) == read_file(file("search.off")));
+  EXPECT_FALSE(read_file(file("default.off")) == read_file(file("strict.off")));
+  EXPECT_NE(search.find("acceptance search (relaxed, centroid fallback"), std::string::npos) << search;
+  EXPECT_LE(summary_number(search, "inverted faces", true), summary_number(search, "inverted faces", false)) << search;
+  EXPECT_GT(summary_number(search, "mean", true), summary_number(strict, "mean", true)) << strict << search;
+  // strict stays every other method's default.
+  ok("smooth --quiet --iterations 5 --method smart-laplacian " + q(file("grid.off")) + " " + q(file("sl_default.off")));
+  ok("smooth --quiet --iterations 5 --method smart-laplacian --acceptance strict " + q(file("grid.off")) + " " +
+     q(file("sl_strict.off")));
+  EXPECT_TRUE(read_file(file("sl_default.off")) == read_file(file("sl_strict.off")));
   EXPECT_LE(summary_number(relaxed, "inverted faces", true), summary_number(relaxed, "inverted faces", false)) << relaxed;
   EXPECT_GE(summary_number(relaxed, "mean", true), summary_number(strict, "mean", true)) << strict << relaxed;
   std::cout << "mean quality after 5 passes: strict " << summary_row(strict, "mean").second << ", relaxed "
@@ -1362,7 +1373,7 @@ TEST_F(Cli, ErrorMessagesSayWhatIsWrong)
   write_file(file("good.off"), good_triangles);
   const std::string io = " " + q(file("good.off")) + " " + q(file("out.off"));
   for(const auto& [args, words] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-        {"--acceptance lax", {"'--acceptance'", "strict or relaxed", "'lax'"}},
+        {"--acceptance lax", {"'--acceptance'", "strict, relaxed or search", "'lax'"}},
         {"--step-halvings 65", {"'--step-halvings'", "[0, 64]", "'65'"}},
         {"--max-deviation -1", {"'--max-deviation'", ">= 0", "'-1'"}},
         {"--max-normal-change 181", {"'--max-normal-change'", "[0, 180]", "'181'"}},
@@ -1666,7 +1677,8 @@ TEST_F(Cli, ProjectJetStaysCloserToTheSurfaceAndReportsFallbacks)
 {
   if(!built_with(*this, "jet")) GTEST_SKIP() << "built without Eigen";
   ok("generate cubic --size 24 --quiet " + q(file("grid.off")));
-  const std::string base = "smooth --iterations 5 " + q(file("grid.off")) + " ";
+  // Against the paper's TD (td's default is --acceptance search, issue 10).
+  const std::string base = "smooth --iterations 5 --acceptance strict " + q(file("grid.off")) + " ";
   ok(base + q(file("plain.off")));
   ok(base + "--project none " + q(file("none.off")));
   EXPECT_EQ(read_file(file("none.off")), read_file(file("plain.off")));

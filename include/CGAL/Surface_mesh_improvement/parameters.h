@@ -67,7 +67,9 @@ enum class Acceptance
   STRICT,
   /// no positive face becomes non-positive, the smallest quality of the star
   /// stays at least `min(old smallest, 0.1)`, and the mean quality of the star
-  /// strictly rises: more moves are let through, none inverts a face
+  /// strictly rises: more moves are let through, none inverts a face. A star
+  /// that holds a non-positive face follows `STRICT`, so that folds are undone
+  /// first (with this rule alone, a move raising the mean could leave them)
   RELAXED
 };
 

@@ -394,7 +394,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
                                   Move_decision& decision, double* after) {
     decision.new_min_quality = HUGE_VAL;
     double old_sum = 0, new_sum = 0;
-    const bool strict = settings.acceptance == Acceptance::STRICT;
+    // A star holding a non-positive face follows the strict rule whatever the
+    // acceptance (issue 10): its worst face must rise, else the move is refused
+    // and the untangling centroid gets its turn. Letting the mean rise instead
+    // left folds in place (seen: 4 of 25 inverted faces left on a folded grid).
+    const bool strict = settings.acceptance == Acceptance::STRICT || decision.old_min_quality <= 0;
     const double floor = strict ? decision.old_min_quality : (std::min)(decision.old_min_quality, relaxed_quality_floor);
     const typename Compact::Local_corners* places = patch ? cm.star_places(slot) : nullptr;
     for(std::size_t j = 0; j < star.size(); ++j)

@@ -1,0 +1,201 @@
+// Issue 10: the variants of TD that let more good moves through (centroid
+// fallback for every refused vertex, line search along the TD direction, with
+// either acceptance rule) never turn a sound face over, leave the paper's
+// behaviour unchanged when off, and gain more mean quality than plain TD on a
+// plane mesh of contour lines (the paper's Section 5.1 situation).
+#include "test_support.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <CGAL/Surface_mesh_improvement/generators.h>
+#include <CGAL/Surface_mesh_improvement/parameters.h>
+#include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace SMI = CGAL::Surface_mesh_improvement;
+namespace params = CGAL::parameters;
+using namespace smi_test;
+
+namespace {
+
+// A plane mesh (z = 0) of points dense along wavy closed "contour lines" and
+// sparse across them, Delaunay-triangulated: long thin triangles between lines.
+Mesh contour_plane(double wave)
+{
+  std::vector<std::pair<double, double>> points;
+  for(int j = 0; j < 6; ++j)
+  {
+    const double r = 0.06 + 0.07 * j;
+    const int n = int(2 * M_PI * r / 0.008);
+    for(int i = 0; i < n; ++i)
+    {
+      const double t = 2 * M_PI * i / n;
+      const double rr = r + wave * std::sin(3 * t + j);
+      points.push_back({0.5 + rr * std::cos(t), 0.5 + rr * std::sin(t)});
+    }
+  }
+  for(int i = 0; i < 20; ++i)
+  {
+    const double t = i / 20.0;
+    points.insert(points.end(), {{t, 0.0}, {1.0, t}, {1.0 - t, 1.0}, {0.0, 1.0 - t}});
+  }
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Epick>;
+  using DT = CGAL::Delaunay_triangulation_2<Epick, CGAL::Triangulation_data_structure_2<Vb>>;
+  std::vector<std::pair<Epick::Point_2, std::size_t>> input;
+  for(std::size_t i = 0; i < points.size(); ++i) input.push_back({Epick::Point_2(points[i].first, points[i].second), i});
+  DT dt;
+  dt.insert(input.begin(), input.end());
+  Mesh m;
+  std::vector<vertex_descriptor> vs(points.size(), Mesh::null_vertex());
+  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+    vs[v->info()] = m.add_vertex(Point(v->point().x(), v->point().y(), 0));
+  for(auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    m.add_face(vs[f->vertex(0)->info()], vs[f->vertex(1)->info()], vs[f->vertex(2)->info()]);
+  for(auto v : m.vertices())
+    if(m.is_isolated(v)) m.remove_vertex(v);
+  m.collect_garbage();
+  return m;
+}
+
+// Faces with k > 0 along the input's normals before, and k <= 0 after.
+template <class Normals>
+std::size_t turned_over(const Mesh& before, const Mesh& after, const Normals& normals)
+{
+  auto k = [&](const Mesh& m, face_descriptor f) {
+    std::vector<Point> c;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) c.push_back(m.point(v));
+    return SMI::triangle_signed_quality(c[0], c[1], c[2], normals.at(f));
+  };
+  std::size_t n = 0;
+  for(auto f : faces(before)) n += k(before, f) > 0 && !(k(after, f) > 0);
+  return n;
+}
+
+using Variant = std::function<SMI::Improvement_report(Mesh&, unsigned)>;
+
+std::vector<std::pair<std::string, Variant>> variants()
+{
+  const SMI::Acceptance relaxed = SMI::Acceptance::RELAXED;
+  return {
+    {"centroid fallback",
+     [](Mesh& m, unsigned p) { return SMI::trapezium_drawing(m, SMI::parameters::centroid_fallback(true, params::number_of_iterations(p))); }},
+    {"line search",
+     [](Mesh& m, unsigned p) {
+       return SMI::trapezium_drawing(m, SMI::parameters::step_extensions(3u, SMI::parameters::step_halvings(3u, params::number_of_iterations(p))));
+     }},
+    {"relaxed + centroid fallback",
+     [=](Mesh& m, unsigned p) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, params::number_of_iterations(p))));
+     }},
+    {"relaxed + centroid fallback + line search", [=](Mesh& m, unsigned p) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::step_extensions(3u, params::number_of_iterations(p)))));
+     }}};
+}
+
+double mean_k(const Mesh& m) { return quality_along(m, reference_normals(m)).mean; }
+
+} // namespace
+
+TEST(QualityVariants, NoSoundFaceTurnsOverOnJitteredMeshes)
+{
+  for(std::uint64_t seed : {11u, 12u, 13u})
+    for(double jitter : {0.3, 0.45})
+    {
+      Mesh start;
+      SMI::make_height_field_grid(24, SMI::cubic_surface_height, jitter, seed, start);
+      perturb(start, 0.2, seed + 100); // off the surface too
+      const auto normals = reference_normals(start);
+      for(const auto& v : variants())
+      {
+        Mesh m = start;
+        const auto report = v.second(m, 5);
+        EXPECT_GT(report.number_of_moves(), 0u) << v.first;
+        EXPECT_EQ(turned_over(start, m, normals), 0u) << v.first << ", seed " << seed << ", jitter " << jitter;
+        EXPECT_LE(quality_along(m, normals).inverted, quality_along(start, normals).inverted) << v.first;
+      }
+    }
+  Mesh plane = contour_plane(0.02);
+  const auto normals = reference_normals(plane);
+  for(const auto& v : variants())
+  {
+    Mesh m = plane;
+    v.second(m, 10);
+    EXPECT_EQ(turned_over(plane, m, normals), 0u) << v.first;
+  }
+}
+
+TEST(QualityVariants, OffMeansThePapersRule)
+{
+  Mesh start;
+  SMI::make_height_field_grid(24, SMI::cubic_surface_height, 0.45, 5, start);
+  Mesh paper = start, off = start;
+  SMI::trapezium_drawing(paper, params::number_of_iterations(4));
+  SMI::trapezium_drawing(off, SMI::parameters::centroid_fallback(false, SMI::parameters::step_extensions(0u, params::number_of_iterations(4))));
+  EXPECT_EQ(positions(paper), positions(off));
+  // and each variant, on, does something else
+  for(const auto& v : variants())
+  {
+    Mesh m = start;
+    v.second(m, 4);
+    EXPECT_NE(positions(m), positions(paper)) << v.first;
+  }
+}
+
+TEST(QualityVariants, GainMoreThanPlainTDOnAContourPlane)
+{
+  for(double wave : {0.0, 0.02})
+  {
+    const Mesh start = contour_plane(wave);
+    const double before = mean_k(start);
+    Mesh plain = start;
+    SMI::trapezium_drawing(plain, params::number_of_iterations(10));
+    const double plain_gain = mean_k(plain) - before;
+    for(const auto& v : variants())
+    {
+      if(v.first == "line search") continue; // the line search alone follows TD's direction
+      Mesh m = start;
+      v.second(m, 10);
+      const double gain = mean_k(m) - before;
+      std::cout << "wave " << wave << ", " << v.first << ": gain " << gain << " (plain TD " << plain_gain << ")" << std::endl;
+      // The fallback alone keeps the strict rule and helps a little; with the
+      // relaxed rule it gains clearly more.
+      EXPECT_GT(gain, plain_gain) << v.first;
+      if(v.first.find("relaxed") != std::string::npos) EXPECT_GT(gain, plain_gain + 0.02) << v.first;
+    }
+  }
+}
+
+// A star holding an inverted face follows the strict rule under RELAXED too,
+// so that folds are undone first: on folded grids the relaxed variants leave
+// no more inverted faces than the paper's rule (with the relaxed rule applied
+// to tangled stars as well, a move raising the mean could leave a fold).
+TEST(QualityVariants, RelaxedVariantsUntangleAsTheStrictRuleDoes)
+{
+  for(std::uint64_t seed : {1u, 2u, 3u})
+  {
+    Mesh start;
+    SMI::make_height_field_grid(32, SMI::cubic_surface_height, 0.45, seed, start);
+    const auto normals = reference_normals(start);
+    ASSERT_GT(quality_along(start, normals).inverted, 0u) << "the grid must be folded for the test to mean anything";
+    Mesh strict = start;
+    SMI::trapezium_drawing(strict, params::number_of_iterations(5));
+    const std::size_t left = quality_along(strict, normals).inverted;
+    for(const auto& v : variants())
+    {
+      Mesh m = start;
+      v.second(m, 5);
+      EXPECT_LE(quality_along(m, normals).inverted, left) << v.first << ", seed " << seed;
+    }
+  }
+}
