@@ -67,7 +67,9 @@ enum class Acceptance
   STRICT,
   /// no positive face becomes non-positive, the smallest quality of the star
   /// stays at least `min(old smallest, 0.1)`, and the mean quality of the star
-  /// strictly rises: more moves are let through, none inverts a face
+  /// strictly rises: more moves are let through, none inverts a face. A star
+  /// that holds a non-positive face follows `STRICT`, so that folds are undone
+  /// first (with this rule alone, a move raising the mean could leave them)
   RELAXED
 };
 
@@ -83,5 +85,7 @@ CGAL_SMI_ADD_NAMED_PARAMETER(maximum_normal_change)
 CGAL_SMI_ADD_NAMED_PARAMETER(minimum_quality_gain)
 CGAL_SMI_ADD_NAMED_PARAMETER(slide_border)
 CGAL_SMI_ADD_NAMED_PARAMETER(maximum_crease_change)
+CGAL_SMI_ADD_NAMED_PARAMETER(centroid_fallback)
+CGAL_SMI_ADD_NAMED_PARAMETER(step_extensions)
 
 #endif // CGAL_SURFACE_MESH_IMPROVEMENT_PARAMETERS_H
