@@ -756,19 +756,19 @@ inline bool write_soup_to(const fs::path& path, Format format, const Polygon_sou
 
 } // namespace detail
 
-// Writes the soup to `path` in ASCII with 17 significant digits, so that every
-// double comes back bit for bit. The data goes to a temporary file next to
-// `path`, which is then renamed onto it: readers of `path` see the old file or
-// the complete new one, never half a file.
-inline void write_polygon_soup_atomically(const Polygon_soup& soup, const std::string& path)
+// Writes `path` atomically: `write(temporary)` fills a hidden temporary file
+// next to `path` (with the output's extension last, which CGAL's writers and
+// any reader rely on) and returns an empty string, or why it failed; the file
+// is then flushed to disk and renamed onto `path`, so that readers of `path`
+// see the old file or the complete new one, never half a file. A symbolic link
+// is followed (its target is replaced), the replaced file's permissions are
+// kept, and an interrupted run removes the temporary file. Exit code 4 on failure.
+template <class Write>
+void write_file_atomically(const std::string& path, const Write& write)
 {
-  const Format format = require_format(path, std::string());
   check_output_location(path);
-  check_soup_fits(soup, path);
-
   std::error_code ec;
   fs::path target(path);
-  // Replace the file a symbolic link points to, not the link.
   if(fs::is_symlink(fs::symlink_status(target, ec)))
   {
     const fs::path resolved = fs::canonical(target, ec);
@@ -781,8 +781,6 @@ inline void write_polygon_soup_atomically(const Polygon_soup& soup, const std::s
 #else
   const std::string unique = "tmp";
 #endif
-  // Hidden, and with the output's extension last, which CGAL's writers and any
-  // reader rely on.
   const fs::path temporary =
     dir / ("." + target.stem().string() + ".meshimprove-" + unique + target.extension().string());
 
@@ -797,24 +795,8 @@ inline void write_polygon_soup_atomically(const Polygon_soup& soup, const std::s
   if(temporary_name.size() >= sizeof(detail::pending_temporary)) throw fail("path too long");
   std::memcpy(detail::pending_temporary, temporary_name.c_str(), temporary_name.size() + 1);
 
-  bool written = false;
-  std::string detail_line;
-  {
-    Capture_cgal_output capture;
-    try
-    {
-      written = detail::write_soup_to(temporary, format, soup);
-    }
-    catch(const std::exception& e)
-    {
-      detail_line = e.what();
-    }
-    if(detail_line.empty()) detail_line = capture.last_error_line();
-  }
-  if(!written)
-    throw fail("cannot write " + std::string(format_name(format)) +
-               (detail_line.empty() ? std::string() : ": " + detail_line) + " (temporary file " +
-               in_quotes(temporary.string()) + ")");
+  const std::string failure = write(temporary);
+  if(!failure.empty()) throw fail(failure);
   if(!detail::sync_file(temporary)) throw fail("cannot flush the written data to disk");
 
   // Keep the permissions of the file being replaced: a rename would otherwise
@@ -825,6 +807,35 @@ inline void write_polygon_soup_atomically(const Polygon_soup& soup, const std::s
   fs::rename(temporary, target, ec);
   if(ec) throw fail("cannot replace the file: " + ec.message());
   detail::pending_temporary[0] = '\0';
+}
+
+// Writes the soup to `path` in ASCII with 17 significant digits, so that every
+// double comes back bit for bit, atomically (write_file_atomically()).
+inline void write_polygon_soup_atomically(const Polygon_soup& soup, const std::string& path)
+{
+  const Format format = require_format(path, std::string());
+  check_output_location(path);
+  check_soup_fits(soup, path);
+  write_file_atomically(path, [&](const fs::path& temporary) {
+    bool written = false;
+    std::string detail_line;
+    {
+      Capture_cgal_output capture;
+      try
+      {
+        written = detail::write_soup_to(temporary, format, soup);
+      }
+      catch(const std::exception& e)
+      {
+        detail_line = e.what();
+      }
+      if(detail_line.empty()) detail_line = capture.last_error_line();
+    }
+    if(written) return std::string();
+    return "cannot write " + std::string(format_name(format)) +
+           (detail_line.empty() ? std::string() : ": " + detail_line) + " (temporary file " +
+           in_quotes(temporary.string()) + ")";
+  });
 }
 
 } // namespace meshimprove
