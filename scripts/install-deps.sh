@@ -14,6 +14,7 @@ SMI_REQUIRED_PACKAGES=(
   cmake g++ make
   libcgal-dev libeigen3-dev libtbb-dev libboost-dev libgmp-dev libmpfr-dev
   libgtest-dev libbenchmark-dev
+  zlib1g-dev     # PNG output of meshimprove (render, --png) and of the paper driver, tested by cli_tests
   libcgal-demo   # /usr/share/doc/libcgal-demo/data.tar.gz: optional real test meshes
   clang libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer and the sanitizers' runtime for clang
 )
