@@ -479,13 +479,22 @@ inline std::string off_size_problem(const std::string& bytes)
     if(entries.empty()) continue; // CGAL refuses it
     // Beyond its corners, a face line may carry a colour.
     const auto whole_in = [](double d, double end) { return d >= 0 && d < end && d == std::floor(d); };
+    // The numbers as written, for the message; a stream reads "1-1" as two
+    // numbers where the line has one token, so fall back to the number read.
+    const std::vector<std::string> tokens = tokens_of(line);
+    const auto written = [&](std::size_t k) {
+      if(k < tokens.size() && tokens.size() == entries.size()) return tokens[k];
+      std::ostringstream os;
+      os << entries[k];
+      return os.str();
+    };
     if(!whole_in(entries[0], double(entries.size())))
-      return "polygon " + std::to_string(f) + ": bad vertex count " + in_quotes(tokens_of(line)[0]) + " (its line has " +
+      return "polygon " + std::to_string(f) + ": bad vertex count " + in_quotes(written(0)) + " (its line has " +
              std::to_string(entries.size() - 1) + " more numbers)";
     // CGAL converts each index to std::size_t, undefined for a negative or huge one.
     for(std::size_t k = 1; k <= std::size_t(entries[0]); ++k)
       if(!whole_in(entries[k], double(nv)))
-        return "polygon " + std::to_string(f) + ": " + in_quotes(tokens_of(line)[k]) +
+        return "polygon " + std::to_string(f) + ": " + in_quotes(written(k)) +
                " is not the index of one of the " + std::to_string(nv) + " vertices";
   }
   return std::string();
