@@ -426,9 +426,12 @@ inline std::string off_size_problem(const std::string& bytes)
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   CGAL::File_header_OFF header(false);
   in >> header;
-  if(!in) return std::string();
+  // A header that ends the file leaves the stream failed at its end, with the
+  // counts read: nothing is left for what they announce (fuzzer find: "OFF 3
+  // 111111111 11" made CGAL's reader allocate 111 million faces).
+  if(!in && !in.eof()) return std::string();
   const std::size_t nv = header.size_of_vertices(), nf = header.size_of_facets();
-  const std::streamoff start = in.tellg();
+  const std::streamoff start = in ? std::streamoff(in.tellg()) : std::streamoff(bytes.size());
   if(start < 0) return std::string();
   const std::size_t at0 = std::size_t(start), left = bytes.size() - std::min(bytes.size(), at0);
   const auto too_many = [&](std::size_t n, const char* what, std::size_t bytes_each) {
