@@ -423,6 +423,20 @@ inline std::string off_size_problem(const std::string& bytes)
 {
   const std::string header_problem = off_header_count_problem(bytes);
   if(!header_problem.empty()) return header_problem;
+  {
+    // Whatever CGAL's header parser makes of the rest: an ASCII header whose
+    // vertex or face count exceeds the size of the whole file cannot be right
+    // (fuzzer find: "OFF 3 111111111 11", 20 bytes, made CGAL's reader
+    // allocate 111 million faces).
+    std::istringstream words(bytes);
+    std::string keyword;
+    long long vertex_count = 0, face_count = 0;
+    if(words >> keyword && keyword.size() >= 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0 &&
+       keyword.find('n') == std::string::npos && words >> vertex_count >> face_count &&
+       (vertex_count > (long long)bytes.size() || face_count > (long long)bytes.size()))
+      return "the header announces " + std::to_string(vertex_count) + " vertices and " + std::to_string(face_count) +
+             " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold";
+  }
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   CGAL::File_header_OFF header(false);
   in >> header;
