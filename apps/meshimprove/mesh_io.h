@@ -423,29 +423,16 @@ inline std::string off_size_problem(const std::string& bytes)
 {
   const std::string header_problem = off_header_count_problem(bytes);
   if(!header_problem.empty()) return header_problem;
-  {
-    // Whatever CGAL's header parser makes of the rest: an ASCII header whose
-    // vertex or face count exceeds the size of the whole file cannot be right
-    // (fuzzer find: "OFF 3 111111111 11", 20 bytes, made CGAL's reader
-    // allocate 111 million faces).
-    std::istringstream words(bytes);
-    std::string keyword;
-    long long vertex_count = 0, face_count = 0;
-    if(words >> keyword && keyword.size() >= 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0 &&
-       keyword.find('n') == std::string::npos && words >> vertex_count >> face_count &&
-       (vertex_count > (long long)bytes.size() || face_count > (long long)bytes.size()))
-      return "the header announces " + std::to_string(vertex_count) + " vertices and " + std::to_string(face_count) +
-             " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold";
-  }
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   CGAL::File_header_OFF header(false);
   in >> header;
-  // A header that ends the file leaves the stream failed at its end, with the
-  // counts read: nothing is left for what they announce (fuzzer find: "OFF 3
-  // 111111111 11" made CGAL's reader allocate 111 million faces).
-  if(!in && !in.eof()) return std::string();
+  // CGAL's read_OFF gives up on a failed stream before it sizes anything; on
+  // any other it allocates what the header announces, also when the header
+  // ends the file (eof without fail: fuzzer finds "OFF 3 111111111 11" and
+  // "OFF\xEC3 111111111\n11", whose counts the bytes left must hold).
+  if(in.fail()) return std::string();
   const std::size_t nv = header.size_of_vertices(), nf = header.size_of_facets();
-  const std::streamoff start = in ? std::streamoff(in.tellg()) : std::streamoff(bytes.size());
+  const std::streamoff start = in.eof() ? std::streamoff(bytes.size()) : std::streamoff(in.tellg());
   if(start < 0) return std::string();
   const std::size_t at0 = std::size_t(start), left = bytes.size() - std::min(bytes.size(), at0);
   const auto too_many = [&](std::size_t n, const char* what, std::size_t bytes_each) {
