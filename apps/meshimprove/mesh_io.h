@@ -11,10 +11,9 @@
 #define MESHIMPROVE_MESH_IO_H
 
 #include "cli_args.h"
+#include "off_reader.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/OFF/File_header_OFF.h>
-#include <CGAL/IO/OFF/File_header_extended_OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -173,67 +172,6 @@ inline std::vector<std::string> content_lines(std::istream& in)
   return lines;
 }
 
-inline std::string diagnose_off(std::istream& in)
-{
-  const std::vector<std::string> lines = content_lines(in);
-  if(lines.empty()) return std::string();
-  std::vector<std::string> header = tokens_of(lines[0]);
-  std::size_t next = 1;
-  // The keyword: "OFF", "COFF", "NOFF", "STOFF"...; higher dimensions and binary files are left to CGAL.
-  if(header[0].size() >= 3 && header[0].compare(header[0].size() - 3, 3, "OFF") == 0)
-  {
-    if(header[0].find_first_of("n4") != std::string::npos) return std::string();
-    header.erase(header.begin());
-    if(!header.empty() && header[0] == "BINARY") return std::string();
-    if(header.empty())
-    {
-      if(lines.size() < 2) return "the header has no vertex and face counts";
-      header = tokens_of(lines[1]);
-      next = 2;
-    }
-  }
-  else if(header[0].find_first_not_of("0123456789") != std::string::npos)
-    return "not an OFF file (it starts with " + in_quotes(header[0].substr(0, 40)) + ")";
-  if(header.size() < 2) return "the header has no vertex and face counts";
-  char* end = nullptr;
-  const unsigned long long nv = std::strtoull(header[0].c_str(), &end, 10);
-  if(*end != '\0' || header[0][0] == '-') return "bad vertex count " + in_quotes(header[0]);
-  const unsigned long long nf = std::strtoull(header[1].c_str(), &end, 10);
-  if(*end != '\0' || header[1][0] == '-') return "bad face count " + in_quotes(header[1]);
-
-  for(unsigned long long i = 0; i < nv; ++i, ++next)
-  {
-    if(next >= lines.size())
-      return "the header announces " + std::to_string(nv) + " vertices, the file has " + std::to_string(i);
-    const std::vector<std::string> t = tokens_of(lines[next]);
-    if(t.size() < 3) return "vertex " + std::to_string(i) + " has fewer than 3 coordinates";
-    for(std::size_t c = 0; c < 3; ++c)
-    {
-      const std::string problem = coordinate_problem(t[c]);
-      if(!problem.empty()) return "vertex " + std::to_string(i) + ": " + problem;
-    }
-  }
-  for(unsigned long long f = 0; f < nf; ++f, ++next)
-  {
-    if(next >= lines.size())
-      return "the header announces " + std::to_string(nf) + " faces, the file has " + std::to_string(f);
-    const std::vector<std::string> t = tokens_of(lines[next]);
-    const unsigned long long n = std::strtoull(t[0].c_str(), &end, 10);
-    if(*end != '\0' || t[0][0] == '-' || n >= t.size())
-      return "polygon " + std::to_string(f) + ": bad vertex count or missing vertex indices";
-    for(std::size_t k = 1; k <= n; ++k)
-    {
-      const unsigned long long v = std::strtoull(t[k].c_str(), &end, 10);
-      if(*end != '\0' || t[k][0] == '-')
-        return "polygon " + std::to_string(f) + ": " + in_quotes(t[k]) + " is not a vertex index";
-      if(v >= nv)
-        return "polygon " + std::to_string(f) + " refers to vertex " + t[k] + ", but there are only " +
-               std::to_string(nv) + " vertices";
-    }
-  }
-  return std::string();
-}
-
 inline std::string diagnose_obj(std::istream& in)
 {
   std::size_t vertex = 0;
@@ -315,8 +253,8 @@ inline std::string diagnose_ply(std::istream& in)
   return std::string();
 }
 
-// Called only after a CGAL reader failed, to say why when CGAL does not: the
-// OFF reader, for one, gives no reason at all. A light second look at the
+// Called only after a CGAL reader failed, to say why when CGAL does not
+// (OFF files are read by read_OFF_checked, which says why). A light second look at the
 // text for the usual culprits (a coordinate that is not a finite number, a
 // vertex index out of range, a truncated file); empty when it finds nothing.
 inline std::string diagnose_unreadable(const std::string& bytes, Format format)
@@ -326,7 +264,7 @@ inline std::string diagnose_unreadable(const std::string& bytes, Format format)
   {
     switch(format)
     {
-      case Format::off: return diagnose_off(in);
+      case Format::off: return std::string(); // read by read_OFF_checked, which says why
       case Format::obj: return diagnose_obj(in);
       case Format::stl: return diagnose_stl(in);
       case Format::ply: return diagnose_ply(in);
@@ -339,180 +277,16 @@ inline std::string diagnose_unreadable(const std::string& bytes, Format format)
 }
 
 
-inline std::int64_t big_endian_int32_at(const std::string& bytes, std::size_t at)
-{
-  const auto byte = [&](std::size_t k) { return std::uint32_t(static_cast<unsigned char>(bytes[at + k])); };
-  return std::int64_t(std::int32_t(byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3)));
-}
-
-// The largest vertex, face or edge count of an OFF header the tool reads
-// (a file with that many vertices is over 1.5 GB): CGAL's header parser
-// doubles and adds the counts in `int`, which overflows (undefined behaviour)
-// for counts not far above it, and for negative ones.
-constexpr long long max_off_count = 1LL << 28;
-
-// Checks the counts of an OFF header before CGAL's parser sees them; empty
-// when they are in [0, max_off_count] or when the header is not one CGAL
-// would take (it then fails by itself, without arithmetic on the counts).
-inline std::string off_header_count_problem(const std::string& bytes)
-{
-  // The steps of CGAL's operator>>(std::istream&, File_header_OFF&), with the
-  // counts read as long long instead of int.
-  std::istringstream in(bytes, std::ios::in | std::ios::binary);
-  const auto check = [](long long n, const std::string& what) {
-    return n < 0 || n > max_off_count ? "the header announces " + std::to_string(n) + " " + what +
-                                          ", out of the range this tool reads (0 to " + std::to_string(max_off_count) + ")"
-                                      : std::string();
-  };
-  char c = 0;
-  while((in >> c) && c == '#')
-    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  if(!in) return std::string();
-  std::string keyword(1, c);
-  while(keyword.size() < 41 && in.get(c) && std::isalnum(static_cast<unsigned char>(c))) keyword += c;
-  if(keyword.size() < 2 || std::isdigit(static_cast<unsigned char>(keyword[1])) ||
-     (std::isdigit(static_cast<unsigned char>(keyword[0])) && keyword[0] != '4'))
-    return std::string();
-  const bool skel = keyword.size() >= 4 && keyword.compare(keyword.size() - 4, 4, "SKEL") == 0;
-  const bool dimensional = keyword.find('n') != std::string::npos;
-  in >> CGAL::skip_comment_OFF >> c;
-  if(!in) return std::string();
-  std::vector<std::string> names;
-  if(dimensional) names.push_back("dimensions");
-  names.push_back("vertices");
-  names.push_back("faces");
-  if(!skel) names.push_back("edges");
-  if(std::isdigit(static_cast<unsigned char>(c)))
-  {
-    in.putback(c);
-    for(const std::string& name : names)
-    {
-      long long n = 0;
-      if(!(in >> n)) return std::string(); // CGAL's int read fails too, before any arithmetic
-      const std::string problem = check(n, name);
-      if(!problem.empty()) return problem;
-    }
-    return std::string();
-  }
-  std::string word(1, c);
-  while(word.size() < 41 && in.get(c) && std::isalnum(static_cast<unsigned char>(c))) word += c;
-  if(word != "BINARY") return std::string();
-  if(c != '\n') in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  const std::streamoff at0 = in.tellg();
-  if(at0 < 0) return std::string();
-  for(std::size_t k = 0; k < names.size(); ++k)
-  {
-    const std::size_t at = std::size_t(at0) + 4 * k;
-    if(at + 4 > bytes.size()) return std::string();
-    const std::string problem = check(big_endian_int32_at(bytes, at), names[k]);
-    if(!problem.empty()) return problem;
-  }
-  return std::string();
-}
-
-// Checked before CGAL's OFF reader runs, which sizes its arrays by the counts
-// of the file before reading what they count: a 20-byte file announcing a
-// billion vertices, or a face line starting with 1e12, would make it allocate
-// (and clear) gigabytes, and a face size too large for a std::size_t is
-// undefined behaviour in its conversion. The header is parsed by CGAL's own
-// File_header_OFF, the rest walked the way CGAL's scanner walks it (ASCII: one
-// line per vertex and per face, after skipping blank and comment lines; binary:
-// big-endian 32-bit floats and integers). Empty when nothing is wrong, or when
-// the header does not parse (CGAL then fails and says so).
-inline std::string off_size_problem(const std::string& bytes)
-{
-  const std::string header_problem = off_header_count_problem(bytes);
-  if(!header_problem.empty()) return header_problem;
-  std::istringstream in(bytes, std::ios::in | std::ios::binary);
-  CGAL::File_header_OFF header(false);
-  in >> header;
-  // CGAL's read_OFF gives up on a failed stream before it sizes anything; on
-  // any other it allocates what the header announces, also when the header
-  // ends the file (eof without fail: fuzzer finds "OFF 3 111111111 11" and
-  // "OFF\xEC3 111111111\n11", whose counts the bytes left must hold).
-  if(in.fail()) return std::string();
-  const std::size_t nv = header.size_of_vertices(), nf = header.size_of_facets();
-  const std::streamoff start = in.eof() ? std::streamoff(bytes.size()) : std::streamoff(in.tellg());
-  if(start < 0) return std::string();
-  const std::size_t at0 = std::size_t(start), left = bytes.size() - std::min(bytes.size(), at0);
-  const auto too_many = [&](std::size_t n, const char* what, std::size_t bytes_each) {
-    return "the header announces " + std::to_string(n) + " " + what + ", more than the " + std::to_string(left) +
-           " bytes after it can hold (" + std::to_string(bytes_each) + " at least per " +
-           (what[0] == 'v' ? "vertex" : "face") + ")";
-  };
-  if(header.binary())
-  {
-    if(header.has_colors() || header.has_normals() || header.has_textures() || header.is_homogeneous() ||
-       header.n_dimensional() || header.skel())
-      return "binary OFF is supported only without colours, normals, textures, homogeneous or n-dimensional "
-             "coordinates";
-    if(nv > left / 12) return too_many(nv, "vertices", 12);
-    std::size_t at = at0 + 12 * nv;
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      if(bytes.size() - at < 4)
-        return "the header announces " + std::to_string(nf) + " faces, the file ends after " + std::to_string(f);
-      const std::int64_t n = big_endian_int32_at(bytes, at);
-      at += 4;
-      if(n < 0 || std::uint64_t(n) > (bytes.size() - at) / 4)
-        return "polygon " + std::to_string(f) + ": bad vertex count " + std::to_string(n) +
-               " (the file ends before its indices)";
-      at += 4 * std::size_t(n);
-    }
-    return std::string();
-  }
-  if(header.n_dimensional()) return std::string(); // CGAL reads those as 3D points anyway
-  // "0 0 0" and a line end; "0" and a line end (the smallest face line).
-  if(nv > (left + 1) / 6) return too_many(nv, "vertices", 6);
-  if(nf > (left + 1) / 2) return too_many(nf, "faces", 2);
-  std::string line;
-  for(std::size_t i = 0; i < nv; ++i)
-  {
-    in >> CGAL::skip_comment_OFF;
-    if(!std::getline(in, line)) return std::string(); // truncated: CGAL fails, diagnose_off says why
-  }
-  for(std::size_t f = 0; f < nf; ++f)
-  {
-    in >> CGAL::skip_comment_OFF;
-    if(!std::getline(in, line)) return std::string();
-    const std::size_t hash = line.find('#');
-    if(hash != std::string::npos) line.erase(hash);
-    std::istringstream numbers(line);
-    std::vector<double> entries;
-    for(double d; numbers >> d;) entries.push_back(d);
-    if(entries.empty()) continue; // CGAL refuses it
-    // Beyond its corners, a face line may carry a colour.
-    const auto whole_in = [](double d, double end) { return d >= 0 && d < end && d == std::floor(d); };
-    // The numbers as written, for the message; a stream reads "1-1" as two
-    // numbers where the line has one token, so fall back to the number read.
-    const std::vector<std::string> tokens = tokens_of(line);
-    const auto written = [&](std::size_t k) {
-      if(k < tokens.size() && tokens.size() == entries.size()) return tokens[k];
-      std::ostringstream os;
-      os << entries[k];
-      return os.str();
-    };
-    if(!whole_in(entries[0], double(entries.size())))
-      return "polygon " + std::to_string(f) + ": bad vertex count " + in_quotes(written(0)) + " (its line has " +
-             std::to_string(entries.size() - 1) + " more numbers)";
-    // CGAL converts each index to std::size_t, undefined for a negative or huge one.
-    for(std::size_t k = 1; k <= std::size_t(entries[0]); ++k)
-      if(!whole_in(entries[k], double(nv)))
-        return "polygon " + std::to_string(f) + ": " + in_quotes(written(k)) +
-               " is not the index of one of the " + std::to_string(nv) + " vertices";
-  }
-  return std::string();
-}
-
-// CGAL's stream reader for `format`, with the stream modes its file-name
-// readers (read_polygon_soup) set.
-inline bool read_soup_with_cgal(const std::string& bytes, Format format, Polygon_soup& soup)
+// The reader of `format`: read_OFF_checked (off_reader.h) for OFF, which
+// throws Off_error; for the others CGAL's stream reader, with the stream modes
+// its file-name readers (read_polygon_soup) set.
+inline bool read_soup_of_format(const std::string& bytes, Format format, Polygon_soup& soup)
 {
   const auto np = CGAL::parameters::verbose(true);
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   switch(format)
   {
-    case Format::off: return CGAL::IO::read_OFF(in, soup.points, soup.polygons, np);
+    case Format::off: read_OFF_checked(bytes, soup.points, soup.polygons); return true;
     case Format::obj: CGAL::IO::set_mode(in, CGAL::IO::ASCII); return CGAL::IO::read_OBJ(in, soup.points, soup.polygons, np);
     case Format::ply: CGAL::IO::set_mode(in, CGAL::IO::BINARY); return CGAL::IO::read_PLY(in, soup.points, soup.polygons, np);
     case Format::stl:
@@ -541,12 +315,6 @@ inline Polygon_soup read_polygon_soup_from_bytes(const std::string& bytes, Forma
 {
   const auto fail = [&](const std::string& why) { return Cli_error(exit_bad_input, in_quotes(name) + ": " + why); };
   if(bytes.empty()) throw fail("the file is empty");
-  if(format == Format::off)
-  {
-    const std::string problem = detail::off_size_problem(bytes);
-    if(!problem.empty()) throw fail(problem);
-  }
-
   Polygon_soup soup;
   bool ok = false;
   std::string reader_message;
@@ -555,7 +323,11 @@ inline Polygon_soup read_polygon_soup_from_bytes(const std::string& bytes, Forma
     try
     {
       // Verbose, so that CGAL says why it fails; the capture keeps that off the terminal.
-      ok = detail::read_soup_with_cgal(bytes, format, soup);
+      ok = detail::read_soup_of_format(bytes, format, soup);
+    }
+    catch(const Off_error& e)
+    {
+      throw fail(e.what());
     }
     catch(const std::exception& e)
     {

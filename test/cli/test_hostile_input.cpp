@@ -219,12 +219,12 @@ TEST_F(Hostile, TruncatedFile)
   // Counts that no file of this size can hold: refused before anything is allocated.
   const fs::path huge = put("huge_counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n");
   expect_refused(smooth(huge), 2, huge, {"2000000000 vertices"});
-  // A header that ends the file, with its keyword closed by a byte CGAL's
-  // parser swallows (fuzzer find): the counts are still checked.
+  // A keyword closed by a byte CGAL's parser swallows (fuzzer find: CGAL's
+  // reader then allocated 111 million faces), written out in the message.
   const fs::path header_only = put("header_only.off", std::string("OFF\xEC" "3 111111111\n11"));
-  expect_refused(smooth(header_only), 2, header_only, {"announces 3 vertices", "0 bytes"});
+  expect_refused(smooth(header_only), 2, header_only, {"not an OFF file", "'OFF\\xEC3'"});
   const fs::path header_only2 = put("header_only2.off", "OFF 3 111111111 11");
-  expect_refused(smooth(header_only2), 2, header_only2, {"announces 3 vertices", "0 bytes"});
+  expect_refused(smooth(header_only2), 2, header_only2, {"announces 3 vertices", "has 0"});
   const fs::path huge_face = put("huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000000 0 1 2\n");
   expect_refused(smooth(huge_face), 2, huge_face, {"polygon 0", "vertex count"});
   const fs::path huge_index = put("huge_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1e300\n");
