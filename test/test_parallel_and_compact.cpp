@@ -132,7 +132,8 @@ TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
   // The crease check reads the corners of both faces of a feature edge, beyond
   // the ring: the colour classes keep those apart too.
   Mesh base;
-  SMI::make_jittered_sphere(4, 1, 0.6, 9, base);
+  // Over 8192 vertices: the set-up walks chunks of vertices in parallel too.
+  SMI::make_jittered_sphere(5, 1, 0.6, 9, base);
   auto feature = base.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::size_t marked = 0;
   for(auto e : edges(base))
@@ -154,5 +155,55 @@ TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
     EXPECT_EQ(positions(parallel), positions(sequential)) << threads << " threads";
     EXPECT_EQ(parallel_report.moves_refused_by_bounds, report.moves_refused_by_bounds);
   }
+}
+
+TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
+{
+  // A grid with a border and feature lines, over 8192 vertices so that the
+  // parallel set-up splits it into chunks: every record, slot by slot, is the
+  // sequential one, sliding curves and dropped vertices included.
+  Mesh m;
+  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, m);
+  ASSERT_GT(num_vertices(m), 2 * 8192u);
+  auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  for(auto e : edges(m)) feature[e] = std::size_t(e) % 7 == 0;
+  using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
+                                              decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
+  const auto is_curve_edge = [&](Mesh::Halfedge_index h) { return feature[edge(h, m)] || is_border_edge(h, m); };
+  // Keeps surface vertices and the vertices of exactly two curve edges, sliding.
+  const auto keep = [](vertex_descriptor, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>& curve) {
+    if(kind.curve_edges == 2) curve = {kind.curve[0], kind.curve[1]};
+    return kind.curve_edges == 0 || kind.curve_edges == 2;
+  };
+  std::vector<vertex_descriptor> candidates(vertices(m).begin(), vertices(m).end());
+  std::reverse(candidates.begin(), candidates.end()); // the caller's order, not the index order
+  Compact sequential(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+  Compact parallel(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+  sequential.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+  parallel.add_free_vertices(candidates, is_curve_edge, keep, true, 7);
+  const std::size_t n = sequential.number_of_free_vertices();
+  ASSERT_EQ(parallel.number_of_free_vertices(), n);
+  ASSERT_LT(n, num_vertices(m)); // some vertices were dropped
+  std::size_t sliding = 0;
+  for(std::size_t slot = 0; slot < n; ++slot)
+  {
+    ASSERT_EQ(parallel.free_vertex(slot), sequential.free_vertex(slot)) << slot;
+    ASSERT_EQ(parallel.slot_of(sequential.free_vertex(slot)), slot);
+    const auto ring = sequential.ring(slot), star = sequential.star(slot);
+    ASSERT_EQ(std::vector<std::uint32_t>(parallel.ring(slot).begin(), parallel.ring(slot).end()),
+              std::vector<std::uint32_t>(ring.begin(), ring.end())) << slot;
+    ASSERT_EQ(std::vector<std::uint32_t>(parallel.star(slot).begin(), parallel.star(slot).end()),
+              std::vector<std::uint32_t>(star.begin(), star.end())) << slot;
+    for(std::size_t k = 0; k < ring.size(); ++k)
+      ASSERT_EQ(parallel.joined_by_edge(slot, k), sequential.joined_by_edge(slot, k));
+    ASSERT_EQ(parallel.curve(slot), sequential.curve(slot)) << slot;
+    const auto* a = parallel.star_places(slot);
+    const auto* b = sequential.star_places(slot);
+    ASSERT_EQ(a == nullptr, b == nullptr);
+    for(std::size_t j = 0; a && j < star.size(); ++j) ASSERT_EQ(a[j], b[j]);
+    sliding += sequential.on_curve(slot);
+  }
+  EXPECT_GT(sliding, 0u);
 }
 #endif

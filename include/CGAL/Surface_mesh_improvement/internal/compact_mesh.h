@@ -12,6 +12,11 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <boost/graph/graph_traits.hpp>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -100,18 +105,12 @@ public:
     }
   }
 
-  // Adds `v` as a free vertex: records its neighbours (the vertices of the
-  // faces around it, in link order, each once, flagged when joined to `v` by an
-  // edge) and its star faces. Returns its slot, the row of these records.
-  // A vertex on a curve (a feature line, or the border when it may slide) gives
-  // its two neighbours along the curve: it will move along their chord only.
-  std::size_t add_free_vertex(vertex_descriptor v, std::uint32_t curve_a = no_slot, std::uint32_t curve_b = no_slot)
-  {
-    Vertex_kind kind;
-    const std::size_t slot = add_and_classify(v, [](halfedge_descriptor) { return false; }, kind);
-    curve_[slot] = {curve_a, curve_b};
-    return slot;
-  }
+  static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
+
+  // A star face's corners as places in its vertex's patch (see patch_point());
+  // `no_local_corner` pads a triangle's fourth corner.
+  using Local_corners = std::array<std::uint8_t, 4>;
+  static constexpr std::uint8_t no_local_corner = 0xFF;
 
   // What one walk around a vertex tells about its place on the surface.
   struct Vertex_kind
@@ -121,116 +120,164 @@ public:
     std::uint32_t curve[2] = {no_slot, no_slot}; // the other ends (vertex indices) of the first two
   };
 
+  // The records of free vertices, row `slot` for each, in slot order. A chunk
+  // of vertices can fill records of its own, to be joined in order.
+  struct Free_vertex_records
+  {
+    Index_rows ring, star;
+    std::vector<std::uint8_t> joined_by_edge;  // per ring entry
+    std::vector<Local_corners> star_corner;    // per star entry
+    std::vector<std::uint8_t> has_local_star;  // per slot: false when a star face or the ring is too large for places
+    std::vector<vertex_descriptor> free_vertex;
+    std::vector<std::uint32_t> free_index;
+    std::vector<std::array<std::uint32_t, 2>> curve;
+
+    // Room for about `free_vertices` vertices with `ring_entries` ring (and star) entries in all.
+    void reserve(std::size_t free_vertices, std::size_t ring_entries)
+    {
+      ring.start.reserve(free_vertices + 1);
+      star.start.reserve(free_vertices + 1);
+      ring.values.reserve(ring_entries);
+      star.values.reserve(ring_entries);
+      joined_by_edge.reserve(ring_entries);
+      star_corner.reserve(ring_entries);
+      free_vertex.reserve(free_vertices);
+      free_index.reserve(free_vertices);
+      curve.reserve(free_vertices);
+      has_local_star.reserve(free_vertices);
+    }
+
+    void drop_last()
+    {
+      const std::size_t slot = free_vertex.size() - 1;
+      ring.values.resize(ring.start[slot]);
+      joined_by_edge.resize(ring.start[slot]);
+      ring.start.pop_back();
+      star.values.resize(star.start[slot]);
+      star_corner.resize(star.start[slot]);
+      star.start.pop_back();
+      has_local_star.pop_back();
+      free_vertex.pop_back();
+      free_index.pop_back();
+      curve.pop_back();
+    }
+
+    // Appends the rows of `more` after these.
+    void append(const Free_vertex_records& more)
+    {
+      const auto join_rows = [](Index_rows& to, const Index_rows& from) {
+        const std::uint32_t offset = std::uint32_t(to.values.size());
+        to.values.insert(to.values.end(), from.values.begin(), from.values.end());
+        for(std::size_t r = 1; r < from.start.size(); ++r) to.start.push_back(offset + from.start[r]);
+      };
+      join_rows(ring, more.ring);
+      join_rows(star, more.star);
+      const auto join = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+      join(joined_by_edge, more.joined_by_edge);
+      join(star_corner, more.star_corner);
+      join(has_local_star, more.has_local_star);
+      join(free_vertex, more.free_vertex);
+      join(free_index, more.free_index);
+      join(curve, more.curve);
+    }
+  };
+
+  // Adds `v` as a free vertex: records its neighbours (the vertices of the
+  // faces around it, in link order, each once, flagged when joined to `v` by an
+  // edge) and its star faces. Returns its slot, the row of these records.
+  // A vertex on a curve (a feature line, or the border when it may slide) gives
+  // its two neighbours along the curve: it will move along their chord only.
+  std::size_t add_free_vertex(vertex_descriptor v, std::uint32_t curve_a = no_slot, std::uint32_t curve_b = no_slot)
+  {
+    Vertex_kind kind;
+    const std::size_t slot = add_and_classify(v, [](halfedge_descriptor) { return false; }, kind);
+    r_.curve[slot] = {curve_a, curve_b};
+    return slot;
+  }
+
   // Adds `v` as add_free_vertex() does (not on a curve) and, in the same walk
   // around it, fills `kind`; `is_curve_edge(h)` is asked for each halfedge h
   // pointing to `v`. A caller that finds `v` should not move takes the record
-  // back with drop_last_free_vertex(). One walk instead of two: at a million
-  // vertices the walks over the face graph are most of the set-up.
+  // back with drop_last_free_vertex().
   template <class IsCurveEdge>
   std::size_t add_and_classify(vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind)
   {
-    kind = Vertex_kind();
-    curve_.push_back({no_slot, no_slot});
-    const std::uint32_t self = std::uint32_t(get(vim_, v));
-    const std::size_t first = ring_.values.size();
-    bool local = true;
-    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_))
-    {
-      if(is_curve_edge(h))
-      {
-        if(kind.curve_edges < 2) kind.curve[kind.curve_edges] = std::uint32_t(get(vim_, source(h, pmesh_)));
-        ++kind.curve_edges;
-      }
-      if(is_border(h, pmesh_))
-      {
-        kind.on_border = true;
-        continue;
-      }
-      const std::uint32_t f = std::uint32_t(get(fim_, face(h, pmesh_)));
-      star_.values.push_back(f);
-      // The face's corners as places in the patch (0: v itself, 1 + k: ring[k]),
-      // in the order of corners_of(f).
-      Local_corners lc;
-      lc.fill(no_local_corner);
-      const Index_span c = corners_of(f);
-      local = local && c.size() <= lc.size();
-      // Around the face from v, so that the ring is in link order.
-      const std::size_t from = std::size_t(std::find(c.begin(), c.end(), self) - c.begin()) % c.size();
-      for(std::size_t t = 0; t < c.size(); ++t)
-      {
-        const std::size_t i = (from + t) % c.size();
-        const std::uint32_t w = c[i];
-        std::size_t place = 0;
-        if(w != self)
-        {
-          // w is an edge neighbour when it comes just before or after v around f.
-          const bool edge = c[(i + 1) % c.size()] == self || c[(i + c.size() - 1) % c.size()] == self;
-          const auto known = std::find(ring_.values.begin() + first, ring_.values.end(), w);
-          place = std::size_t(known - ring_.values.begin()) - first + 1;
-          if(known == ring_.values.end())
-          {
-            ring_.values.push_back(w);
-            joined_by_edge_.push_back(edge);
-          }
-          else if(edge) // a diagonal of one quad can be an edge of another face
-            joined_by_edge_[std::size_t(known - ring_.values.begin())] = 1;
-        }
-        if(place >= no_local_corner) local = false;
-        if(i < lc.size() && local) lc[i] = std::uint8_t(place);
-      }
-      star_corner_.push_back(lc);
-    }
-    ring_.close_row();
-    star_.close_row();
-    has_local_star_.push_back(local);
-    free_vertex_.push_back(v);
-    free_index_.push_back(self);
+    record(r_, v, is_curve_edge, kind);
     if(slot_of_index_.empty()) slot_of_index_.assign(position_.size(), no_slot);
-    slot_of_index_[self] = std::uint32_t(free_vertex_.size() - 1);
-    return free_vertex_.size() - 1;
+    slot_of_index_[r_.free_index.back()] = std::uint32_t(r_.free_vertex.size() - 1);
+    return r_.free_vertex.size() - 1;
   }
 
   // Takes back the record of the last free vertex added.
   void drop_last_free_vertex()
   {
-    const std::size_t slot = free_vertex_.size() - 1;
-    ring_.values.resize(ring_.start[slot]);
-    joined_by_edge_.resize(ring_.start[slot]);
-    ring_.start.pop_back();
-    star_.values.resize(star_.start[slot]);
-    star_corner_.resize(star_.start[slot]);
-    star_.start.pop_back();
-    has_local_star_.pop_back();
-    slot_of_index_[free_index_[slot]] = no_slot;
-    free_vertex_.pop_back();
-    free_index_.pop_back();
-    curve_.pop_back();
+    slot_of_index_[r_.free_index.back()] = no_slot;
+    r_.drop_last();
+  }
+
+  // Adds the vertices of `candidates` (distinct, each with a halfedge) that
+  // `keep` lets move, in their order: each is walked around as by
+  // add_and_classify(), then `keep(v, kind, curve)` decides, and sets `curve`
+  // to the two curve neighbours of a vertex that slides. One walk per vertex:
+  // at a million vertices these walks over the face graph are most of the
+  // set-up. With `parallel`, chunks of candidates are walked on all TBB
+  // threads and their records joined in order: the same records as one by
+  // one. `ring_entries_per_vertex` sizes the arrays.
+  template <class IsCurveEdge, class Keep>
+  void add_free_vertices(const std::vector<vertex_descriptor>& candidates, const IsCurveEdge& is_curve_edge,
+                         const Keep& keep, bool parallel, std::size_t ring_entries_per_vertex)
+  {
+    const auto add_range = [&](Free_vertex_records& r, std::size_t first, std::size_t last) {
+      Vertex_kind kind;
+      for(std::size_t i = first; i < last; ++i)
+      {
+        record(r, candidates[i], is_curve_edge, kind);
+        if(!keep(candidates[i], kind, r.curve.back())) r.drop_last();
+      }
+    };
+    const std::size_t n = candidates.size();
+    constexpr std::size_t chunk = 8192;
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel && n > chunk)
+    {
+      std::vector<Free_vertex_records> parts((n + chunk - 1) / chunk);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, parts.size(), 1), [&](const tbb::blocked_range<std::size_t>& b) {
+        for(std::size_t c = b.begin(); c != b.end(); ++c)
+        {
+          const std::size_t first = c * chunk, last = (std::min)(n, first + chunk);
+          parts[c].reserve(last - first, (last - first) * ring_entries_per_vertex);
+          add_range(parts[c], first, last);
+        }
+      });
+      std::size_t vertices = 0, entries = 0;
+      for(const Free_vertex_records& part : parts)
+      {
+        vertices += part.free_vertex.size();
+        entries += (std::max)(part.ring.values.size(), part.star.values.size());
+      }
+      r_.reserve(vertices, entries);
+      for(Free_vertex_records& part : parts)
+      {
+        r_.append(part);
+        part = Free_vertex_records(); // its memory back before the next is copied
+      }
+    }
+    else
+#endif
+    {
+      (void)parallel;
+      r_.reserve(n, n * ring_entries_per_vertex);
+      add_range(r_, 0, n);
+    }
+    slot_of_index_.assign(position_.size(), no_slot);
+    for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
   }
 
   // Makes the vertex of `slot` slide along the curve through vertex indices `a` and `b`.
-  void set_curve(std::size_t slot, std::uint32_t a, std::uint32_t b) { curve_[slot] = {a, b}; }
+  void set_curve(std::size_t slot, std::uint32_t a, std::uint32_t b) { r_.curve[slot] = {a, b}; }
 
   // Room for about `free_vertices` free vertices with `ring_entries` ring (and star) entries in all.
-  void reserve(std::size_t free_vertices, std::size_t ring_entries)
-  {
-    ring_.start.reserve(free_vertices + 1);
-    star_.start.reserve(free_vertices + 1);
-    ring_.values.reserve(ring_entries);
-    star_.values.reserve(ring_entries);
-    joined_by_edge_.reserve(ring_entries);
-    star_corner_.reserve(ring_entries);
-    free_vertex_.reserve(free_vertices);
-    free_index_.reserve(free_vertices);
-    curve_.reserve(free_vertices);
-    has_local_star_.reserve(free_vertices);
-  }
-
-  static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
-
-  // A star face's corners as places in its vertex's patch (see patch_point());
-  // `no_local_corner` pads a triangle's fourth corner.
-  using Local_corners = std::array<std::uint8_t, 4>;
-  static constexpr std::uint8_t no_local_corner = 0xFF;
+  void reserve(std::size_t free_vertices, std::size_t ring_entries) { r_.reserve(free_vertices, ring_entries); }
 
   // The slot of a free vertex, `no_slot` for the others.
   std::uint32_t slot_of(vertex_descriptor v) const
@@ -240,16 +287,16 @@ public:
   std::uint32_t slot_of_index(std::uint32_t i) const { return slot_of_index_.empty() ? no_slot : slot_of_index_[i]; }
 
   // The two curve neighbours (vertex indices) of a sliding vertex; `no_slot` for a surface vertex.
-  std::array<std::uint32_t, 2> curve(std::size_t slot) const { return curve_[slot]; }
-  bool on_curve(std::size_t slot) const { return curve_[slot][0] != no_slot; }
+  std::array<std::uint32_t, 2> curve(std::size_t slot) const { return r_.curve[slot]; }
+  bool on_curve(std::size_t slot) const { return r_.curve[slot][0] != no_slot; }
 
   // --- the fast API, by indices ---
-  std::size_t number_of_free_vertices() const { return free_vertex_.size(); }
-  vertex_descriptor free_vertex(std::size_t slot) const { return free_vertex_[slot]; }
-  std::uint32_t free_index(std::size_t slot) const { return free_index_[slot]; }
-  Index_span ring(std::size_t slot) const { return ring_.row(slot); }
-  bool joined_by_edge(std::size_t slot, std::size_t k) const { return joined_by_edge_[ring_.start[slot] + k] != 0; }
-  Index_span star(std::size_t slot) const { return star_.row(slot); }
+  std::size_t number_of_free_vertices() const { return r_.free_vertex.size(); }
+  vertex_descriptor free_vertex(std::size_t slot) const { return r_.free_vertex[slot]; }
+  std::uint32_t free_index(std::size_t slot) const { return r_.free_index[slot]; }
+  Index_span ring(std::size_t slot) const { return r_.ring.row(slot); }
+  bool joined_by_edge(std::size_t slot, std::size_t k) const { return r_.joined_by_edge[r_.ring.start[slot] + k] != 0; }
+  Index_span star(std::size_t slot) const { return r_.star.row(slot); }
   Index_span corners_of(std::uint32_t f) const
   {
     return {corner_.data() + corner_start_[f], corner_.data() + corner_start_[f + 1]};
@@ -262,18 +309,18 @@ public:
   // visit reads no face records: the hot loop of every quality-checked smoother.
   const Vec3& patch_point(std::size_t slot, std::size_t place) const
   {
-    return position_[place == 0 ? free_index_[slot] : ring_.values[ring_.start[slot] + place - 1]];
+    return position_[place == 0 ? r_.free_index[slot] : r_.ring.values[r_.ring.start[slot] + place - 1]];
   }
   // The star faces' corners of `slot` as places, or null when they do not fit (see Local_corners).
   const Local_corners* star_places(std::size_t slot) const
   {
-    return has_local_star_[slot] ? star_corner_.data() + star_.start[slot] : nullptr;
+    return r_.has_local_star[slot] ? r_.star_corner.data() + r_.star.start[slot] : nullptr;
   }
   // Signed quality along `n` of the `j`-th star face of `slot`, at the current positions.
   double star_face_quality(std::size_t slot, std::size_t j, const Vec3& n) const
   {
-    if(!has_local_star_[slot]) return signed_quality_of(star_.values[star_.start[slot] + j], n);
-    const Local_corners& lc = star_corner_[star_.start[slot] + j];
+    if(!r_.has_local_star[slot]) return signed_quality_of(r_.star.values[r_.star.start[slot] + j], n);
+    const Local_corners& lc = r_.star_corner[r_.star.start[slot] + j];
     const Vec3 &a = patch_point(slot, lc[0]), &b = patch_point(slot, lc[1]), &c = patch_point(slot, lc[2]);
     if(lc[3] == no_local_corner) return triangle_signed_quality(a, b, c, n);
     return quad_signed_quality(a, b, c, patch_point(slot, lc[3]), n);
@@ -317,14 +364,70 @@ private:
   FaceIndexMap fim_;
   std::vector<Vec3> position_;
   std::vector<std::uint32_t> corner_start_, corner_;
-  Index_rows ring_, star_;
-  std::vector<std::uint8_t> joined_by_edge_;
-  std::vector<Local_corners> star_corner_; // per star entry
-  std::vector<std::uint8_t> has_local_star_; // per slot: false when a star face or the ring is too large for places
-  std::vector<vertex_descriptor> free_vertex_;
-  std::vector<std::uint32_t> free_index_;
+  // One walk around `v`: appends its records to `r` (see add_and_classify()).
+  template <class IsCurveEdge>
+  void record(Free_vertex_records& r, vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind) const
+  {
+    kind = Vertex_kind();
+    r.curve.push_back({no_slot, no_slot});
+    const std::uint32_t self = std::uint32_t(get(vim_, v));
+    const std::size_t first = r.ring.values.size();
+    bool local = true;
+    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_))
+    {
+      if(is_curve_edge(h))
+      {
+        if(kind.curve_edges < 2) kind.curve[kind.curve_edges] = std::uint32_t(get(vim_, source(h, pmesh_)));
+        ++kind.curve_edges;
+      }
+      if(is_border(h, pmesh_))
+      {
+        kind.on_border = true;
+        continue;
+      }
+      const std::uint32_t f = std::uint32_t(get(fim_, face(h, pmesh_)));
+      r.star.values.push_back(f);
+      // The face's corners as places in the patch (0: v itself, 1 + k: ring[k]),
+      // in the order of corners_of(f).
+      Local_corners lc;
+      lc.fill(no_local_corner);
+      const Index_span c = corners_of(f);
+      local = local && c.size() <= lc.size();
+      // Around the face from v, so that the ring is in link order.
+      const std::size_t from = std::size_t(std::find(c.begin(), c.end(), self) - c.begin()) % c.size();
+      for(std::size_t t = 0; t < c.size(); ++t)
+      {
+        const std::size_t i = (from + t) % c.size();
+        const std::uint32_t w = c[i];
+        std::size_t place = 0;
+        if(w != self)
+        {
+          // w is an edge neighbour when it comes just before or after v around f.
+          const bool edge = c[(i + 1) % c.size()] == self || c[(i + c.size() - 1) % c.size()] == self;
+          const auto known = std::find(r.ring.values.begin() + first, r.ring.values.end(), w);
+          place = std::size_t(known - r.ring.values.begin()) - first + 1;
+          if(known == r.ring.values.end())
+          {
+            r.ring.values.push_back(w);
+            r.joined_by_edge.push_back(edge);
+          }
+          else if(edge) // a diagonal of one quad can be an edge of another face
+            r.joined_by_edge[std::size_t(known - r.ring.values.begin())] = 1;
+        }
+        if(place >= no_local_corner) local = false;
+        if(i < lc.size() && local) lc[i] = std::uint8_t(place);
+      }
+      r.star_corner.push_back(lc);
+    }
+    r.ring.close_row();
+    r.star.close_row();
+    r.has_local_star.push_back(local);
+    r.free_vertex.push_back(v);
+    r.free_index.push_back(self);
+  }
+
+  Free_vertex_records r_;
   std::vector<std::uint32_t> slot_of_index_;
-  std::vector<std::array<std::uint32_t, 2>> curve_;
 };
 
 } // namespace internal

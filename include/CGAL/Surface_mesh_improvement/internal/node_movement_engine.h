@@ -6,6 +6,7 @@
 
 #include <CGAL/Surface_mesh_improvement/Improvement_report.h>
 #include <CGAL/Surface_mesh_improvement/internal/compact_mesh.h>
+#include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
 #include <CGAL/Surface_mesh_improvement/internal/surface_distance.h>
 #include <CGAL/Surface_mesh_improvement/parameters.h>
 #include <CGAL/Surface_mesh_improvement/internal/reference_normals.h>
@@ -43,7 +44,7 @@ struct Engine_settings
   std::size_t number_of_iterations = 1;
   bool use_safety_constraints = true;   // the quality check of the paper
   std::function<bool(double)> callback; // progress in [0, 1]; returning false stops
-  bool parallel = false;                // run each colour class on all TBB threads
+  bool parallel = false;                // run the set-up and each colour class on all TBB threads
   Acceptance acceptance = Acceptance::STRICT;
   unsigned int step_halvings = 0;       // shorter steps tried along a refused candidate's direction
   double maximum_deviation = HUGE_VAL;  // from the input surface, absolute
@@ -175,39 +176,40 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   Improvement_report report;
   Compact cm(pmesh, vpm, vim, fim);
+  // The caller's vertices that may move: not constrained, not isolated, each once.
+  std::vector<vertex_descriptor> candidates;
   {
-    // Room for the free vertices' records at the mesh's mean number of halfedges per vertex.
-    const std::size_t listed = std::size_t(std::distance(std::begin(vertex_range), std::end(vertex_range)));
-    const std::size_t mesh_vertices = (std::max)(std::size_t(num_vertices(pmesh)), std::size_t(1));
-    const std::size_t expected = (std::min)(listed, mesh_vertices);
-    cm.reserve(expected, expected * (std::size_t(num_halfedges(pmesh)) / mesh_vertices + 1));
+    std::vector<char> listed(cm.number_of_vertex_indices(), 0);
+    for(vertex_descriptor v : vertex_range)
+    {
+      if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge() || get(is_constrained, v)) continue;
+      char& seen = listed[get(vim, v)];
+      if(!seen) candidates.push_back(v);
+      seen = 1;
+    }
   }
   // Curve edges: feature edges, and border edges when the border may slide.
   auto is_curve_edge = [&](halfedge_descriptor h) {
     return get(is_feature, edge(h, pmesh)) || (settings.slide_border && is_border_edge(h, pmesh));
   };
-  for(vertex_descriptor v : vertex_range)
-  {
-    if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
-    if(get(is_constrained, v) || cm.slot_of(v) != Compact::no_slot) continue; // fixed, or listed twice
-    // No curve edge: the vertex moves on the surface; two: along that curve;
-    // one or more than two: it is an end or a junction, and stays; so does a
-    // border vertex unless the border slides.
-    typename Compact::Vertex_kind kind;
-    const std::size_t slot = cm.add_and_classify(v, is_curve_edge, kind);
-    bool keep = !(kind.on_border && !settings.slide_border);
-    if(keep && kind.curve_edges == 2)
-    {
-      // A curve that turns sharply here has a corner here: it stays.
-      const Vec3 p = cm.point(cm.index(v));
-      const Vec3 in = normalized(p - cm.point(kind.curve[0])), out = normalized(cm.point(kind.curve[1]) - p);
-      keep = dot(in, out) >= curve_corner_cosine;
-      if(keep) cm.set_curve(slot, kind.curve[0], kind.curve[1]);
-    }
-    else if(keep)
-      keep = kind.curve_edges == 0 && !kind.on_border;
-    if(!keep) cm.drop_last_free_vertex();
-  }
+  // No curve edge: the vertex moves on the surface; two: along that curve;
+  // one or more than two: it is an end or a junction, and stays; so does a
+  // border vertex unless the border slides.
+  auto moves = [&](vertex_descriptor v, const typename Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>& curve) {
+    if(kind.on_border && !settings.slide_border) return false;
+    if(kind.curve_edges != 2) return kind.curve_edges == 0 && !kind.on_border;
+    // A curve that turns sharply here has a corner here: it stays.
+    const Vec3 p = cm.point(cm.index(v));
+    const Vec3 in = normalized(p - cm.point(kind.curve[0])), out = normalized(cm.point(kind.curve[1]) - p);
+    if(!(dot(in, out) >= curve_corner_cosine)) return false;
+    curve = {kind.curve[0], kind.curve[1]};
+    return true;
+  };
+  // Room for the records at the mesh's mean number of halfedges per vertex.
+  const std::size_t mesh_vertices = (std::max)(std::size_t(num_vertices(pmesh)), std::size_t(1));
+  cm.add_free_vertices(candidates, is_curve_edge, moves, settings.parallel,
+                       std::size_t(num_halfedges(pmesh)) / mesh_vertices + 1);
+  std::vector<vertex_descriptor>().swap(candidates);
   const std::size_t n_free = cm.number_of_free_vertices();
   report.number_of_free_vertices = n_free;
   if(n_free == 0 || settings.number_of_iterations == 0) return report;
@@ -222,7 +224,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           throw std::invalid_argument("Surface_mesh_improvement: face " + std::to_string(f) + " has " +
                                       std::to_string(cm.corners_of(f).size()) +
                                       " sides; only triangles and quadrilaterals have a signed quality");
-    reference = compute_reference_normals_of_copy(pmesh, cm, fim).normal_of_face;
+    reference = compute_reference_normals_of_copy(pmesh, cm, fim, settings.parallel).normal_of_face;
   }
 
   // Hard bounds, from a frozen copy of the input.
@@ -332,11 +334,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, 0.);
   std::vector<char> in_star(quality.size(), 0);
   for(std::size_t slot = 0; slot < n_free && settings.use_safety_constraints; ++slot)
-    for(std::uint32_t f : cm.star(slot))
-    {
-      quality[f] = cm.signed_quality_of(f, reference[f]);
-      in_star[f] = 1;
-    }
+    for(std::uint32_t f : cm.star(slot)) in_star[f] = 1;
+  for_each_index(quality.size(), settings.parallel, [&](std::size_t f) {
+    if(in_star[f]) quality[f] = cm.signed_quality_of(std::uint32_t(f), reference[f]);
+  });
   auto mean_star_quality = [&]() {
     double sum = 0;
     std::size_t count = 0;

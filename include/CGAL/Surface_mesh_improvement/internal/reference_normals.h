@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_REFERENCE_NORMALS_H
 
 #include <CGAL/Surface_mesh_improvement/internal/compact_mesh.h>
+#include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -44,7 +45,8 @@ struct Reference_normals
 //    area-weighted normal of the sound faces sharing a vertex with it, so that it
 //    reads as negative and can be untangled.
 template <class PolygonMesh, class Compact, class FaceIndexMap>
-Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm, FaceIndexMap fim)
+Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm, FaceIndexMap fim,
+                                                    bool parallel = false)
 {
   // Everything but the face adjacency is read from the flat arrays of `cm`.
   const std::size_t face_count = cm.number_of_face_indices();
@@ -54,16 +56,24 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
   // The unit normals go straight into the result (a sound face keeps its own);
   // the vector areas are recomputed where needed, for the rare unsound faces:
   // at millions of faces, two more arrays of vectors would be most of the
-  // memory a call needs.
+  // memory a call needs. The total area is summed by blocks of faces, then
+  // block after block, so that it does not depend on the thread count.
+  // (Face indices that are no face have no corners: zero area.)
   std::vector<Vec3>& unit = result.normal_of_face;
+  constexpr std::size_t block = 4096;
+  std::vector<Vec3> block_area((face_count + block - 1) / block);
+  for_each_index(block_area.size(), parallel, [&](std::size_t b) {
+    Vec3 sum;
+    for(std::size_t i = b * block; i < (std::min)(face_count, (b + 1) * block); ++i)
+    {
+      const Vec3 area = cm.vector_area_of(std::uint32_t(i));
+      unit[i] = normalized(area);
+      sum += area;
+    }
+    block_area[b] = sum;
+  });
   Vec3 total_area;
-  for(auto f : faces(pmesh))
-  {
-    const std::uint32_t i = std::uint32_t(get(fim, f));
-    const Vec3 area = cm.vector_area_of(i);
-    unit[i] = normalized(area);
-    total_area += area;
-  }
+  for(const Vec3& a : block_area) total_area += a;
 
   // Plane test: every vertex within tolerance of the plane of the total vector area.
   const Vec3 plane_normal = normalized(total_area);
@@ -128,6 +138,7 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
 }
 
 // The same, for a mesh without a working copy: builds the flat arrays first.
+// (One thread: the callers outside the engine are measures, not hot loops.)
 template <class PolygonMesh, class VertexPointMap, class FaceIndexMap>
 Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPointMap vpm, FaceIndexMap fim)
 {
