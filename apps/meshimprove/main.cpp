@@ -535,24 +535,17 @@ Face_normal_map reference_normals_of(Mesh& mesh)
 
 // The signed quality of each face of `mesh`, in the order of mesh.faces(),
 // measured along `normals` rather than along reference normals of its own:
-// the summary and the picture of `smooth` measure IN and OUT along the same ones.
+// the summary and the picture of `smooth` measure IN and OUT along the same
+// ones. The faces of a mesh built from a soup are numbered 0, 1, ... in that
+// order, so the face index is the position in the result.
 std::vector<double> face_qualities_along(const Mesh& mesh, const Face_normal_map& normals)
 {
-  std::vector<double> quality;
-  quality.reserve(mesh.number_of_faces());
-  std::vector<Point> corners;
-  for(Mesh::Face_index f : mesh.faces())
-  {
-    corners.clear();
-    for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.push_back(mesh.point(v));
-    if(corners.size() == 3)
-      quality.push_back(SMI::triangle_signed_quality(corners[0], corners[1], corners[2], normals[f]));
-    else if(corners.size() == 4)
-      quality.push_back(SMI::quad_signed_quality(corners[0], corners[1], corners[2], corners[3], normals[f]));
-    else
-      throw Cli_error(exit_processing_error, "face " + std::to_string(std::size_t(f)) + " has " +
-                                               std::to_string(corners.size()) + " sides; only triangles and quads have a signed quality");
-  }
+  std::vector<double> quality(mesh.number_of_faces());
+  processing("cannot measure the signed quality", [&] {
+    SMI::face_signed_qualities(mesh, boost::make_iterator_property_map(quality.begin(), get(CGAL::face_index, mesh)),
+                               CGAL::parameters::face_normal_map(normals));
+    return 0;
+  });
   return quality;
 }
 

@@ -503,7 +503,15 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       const Move_decision kept_decision = decision;
       double best_sum = 0;
       for(std::size_t j = 0; j < star.size(); ++j) best_sum += after[j];
-      std::vector<double> trial(star.size());
+      // The tried step's qualities, on the stack like `after` for the usual star.
+      double trial_on_stack[stack_patch];
+      std::vector<double> trial_on_heap;
+      double* trial = trial_on_stack;
+      if(star.size() > stack_patch)
+      {
+        trial_on_heap.resize(star.size());
+        trial = trial_on_heap.data();
+      }
       Vec3 best = kept;
       Move_decision best_decision = kept_decision;
       double factor = 1;
@@ -515,14 +523,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         if(patch) patch[0] = tried;
         if(((bound_deviation || bound_normals) && !within_bounds(slot)) || !keeps_creases(slot)) break;
         Move_decision d = kept_decision;
-        if(!passes_quality_check(slot, star, patch, d, trial.data())) break;
+        if(!passes_quality_check(slot, star, patch, d, trial)) break;
         double sum = 0;
-        for(double q : trial) sum += q;
+        for(std::size_t j = 0; j < star.size(); ++j) sum += trial[j];
         if(!(sum > best_sum)) break;
         best_sum = sum;
         best = tried;
         best_decision = d;
-        std::copy(trial.begin(), trial.end(), after);
+        std::copy(trial, trial + star.size(), after);
       }
       cm.set_point(self, best);
       if(patch) patch[0] = best;
