@@ -12,6 +12,7 @@
 
 #include "cli_args.h"
 #include "off_reader.h"
+#include "ply_reader.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -208,53 +209,8 @@ inline std::string diagnose_stl(std::istream& in)
   return std::string();
 }
 
-// ASCII PLY whose first element is the vertices, with scalar x, y, z properties.
-inline std::string diagnose_ply(std::istream& in)
-{
-  std::string line;
-  bool ascii = false, in_vertex_element = false, seen_element = false;
-  std::size_t vertices = 0, property = 0;
-  std::size_t column[3] = {std::size_t(-1), std::size_t(-1), std::size_t(-1)};
-  while(std::getline(in, line))
-  {
-    const std::vector<std::string> t = tokens_of(line);
-    if(t.empty()) continue;
-    if(t[0] == "end_header") break;
-    if(t[0] == "format") ascii = t.size() > 1 && t[1] == "ascii";
-    else if(t[0] == "element")
-    {
-      in_vertex_element = !seen_element && t.size() > 2 && t[1] == "vertex";
-      if(in_vertex_element) vertices = std::strtoull(t[2].c_str(), nullptr, 10);
-      seen_element = true;
-    }
-    else if(t[0] == "property" && in_vertex_element)
-    {
-      if(t.size() > 1 && t[1] == "list") return std::string();
-      const std::string name = t.back();
-      if(name == "x") column[0] = property;
-      if(name == "y") column[1] = property;
-      if(name == "z") column[2] = property;
-      ++property;
-    }
-  }
-  if(!ascii || column[0] == std::size_t(-1) || column[1] == std::size_t(-1) || column[2] == std::size_t(-1))
-    return std::string();
-  for(std::size_t i = 0; i < vertices; ++i)
-  {
-    if(!std::getline(in, line))
-      return "the header announces " + std::to_string(vertices) + " vertices, the file has " + std::to_string(i);
-    const std::vector<std::string> t = tokens_of(line);
-    for(std::size_t c : column)
-    {
-      const std::string problem = c < t.size() ? coordinate_problem(t[c]) : std::string("a coordinate is missing");
-      if(!problem.empty()) return "vertex " + std::to_string(i) + ": " + problem;
-    }
-  }
-  return std::string();
-}
-
 // Called only after a CGAL reader failed, to say why when CGAL does not
-// (OFF files are read by read_OFF_checked, which says why). A light second look at the
+// (OFF and PLY files are read by the tool's own readers, which say why). A light second look at the
 // text for the usual culprits (a coordinate that is not a finite number, a
 // vertex index out of range, a truncated file); empty when it finds nothing.
 inline std::string diagnose_unreadable(const std::string& bytes, Format format)
@@ -267,7 +223,7 @@ inline std::string diagnose_unreadable(const std::string& bytes, Format format)
       case Format::off: return std::string(); // read by read_OFF_checked, which says why
       case Format::obj: return diagnose_obj(in);
       case Format::stl: return diagnose_stl(in);
-      case Format::ply: return diagnose_ply(in);
+      case Format::ply: return std::string(); // read by read_PLY_checked, which says why
     }
   }
   catch(const std::exception&)
@@ -277,9 +233,10 @@ inline std::string diagnose_unreadable(const std::string& bytes, Format format)
 }
 
 
-// The reader of `format`: read_OFF_checked (off_reader.h) for OFF, which
-// throws Off_error; for the others CGAL's stream reader, with the stream modes
-// its file-name readers (read_polygon_soup) set.
+// The reader of `format`: read_OFF_checked (off_reader.h) for OFF and
+// read_PLY_checked (ply_reader.h) for PLY, which throw Off_error and
+// Ply_error; for OBJ and STL CGAL's stream reader, with the stream modes its
+// file-name readers (read_polygon_soup) set.
 inline bool read_soup_of_format(const std::string& bytes, Format format, Polygon_soup& soup)
 {
   const auto np = CGAL::parameters::verbose(true);
@@ -288,7 +245,7 @@ inline bool read_soup_of_format(const std::string& bytes, Format format, Polygon
   {
     case Format::off: read_OFF_checked(bytes, soup.points, soup.polygons); return true;
     case Format::obj: CGAL::IO::set_mode(in, CGAL::IO::ASCII); return CGAL::IO::read_OBJ(in, soup.points, soup.polygons, np);
-    case Format::ply: CGAL::IO::set_mode(in, CGAL::IO::BINARY); return CGAL::IO::read_PLY(in, soup.points, soup.polygons, np);
+    case Format::ply: read_PLY_checked(bytes, soup.points, soup.polygons); return true;
     case Format::stl:
     {
       // Binary first, then ASCII, as CGAL's read_STL(file name) does.
@@ -326,6 +283,10 @@ inline Polygon_soup read_polygon_soup_from_bytes(const std::string& bytes, Forma
       ok = detail::read_soup_of_format(bytes, format, soup);
     }
     catch(const Off_error& e)
+    {
+      throw fail(e.what());
+    }
+    catch(const Ply_error& e)
     {
       throw fail(e.what());
     }

@@ -47,7 +47,7 @@ struct Off_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
-namespace off_detail {
+namespace reader_detail {
 
 // `s` in quotes for a message: at most 40 bytes, those that are not
 // printable ASCII written as \xNN, so that the message stays one line of text.
@@ -293,7 +293,7 @@ void read_binary(std::string_view bytes, std::size_t at, const Keyword& k, Point
   }
 }
 
-} // namespace off_detail
+} // namespace reader_detail
 
 // Reads the OFF file whose whole content is `bytes` into `points` (a range of
 // points constructible from x, y, z) and `polygons` (a range of vectors of
@@ -302,7 +302,7 @@ void read_binary(std::string_view bytes, std::size_t at, const Keyword& k, Point
 template <typename PointRange, typename PolygonRange>
 void read_OFF_checked(std::string_view bytes, PointRange& points, PolygonRange& polygons)
 {
-  using namespace off_detail;
+  using namespace reader_detail;
   using Point = typename PointRange::value_type;
   using Polygon = typename PolygonRange::value_type;
   points.clear();

@@ -2,8 +2,8 @@
 // (apps/meshimprove/mesh_io.h, the code behind every command of the tool) ->
 // three passes of Trapezium Drawing -> the invariants of its quality check.
 //
-// The first byte chooses the format (even: OFF, odd: OBJ); the rest is the
-// file. Input the reader refuses must be refused with a Cli_error of exit code
+// The first byte chooses the format (its two low bits: 0 OFF, 1 OBJ, 2 PLY,
+// 3 STL); the rest is the file. Input the reader refuses must be refused with a Cli_error of exit code
 // 2 and a one-line message; anything else that escapes is a crash. Input it
 // accepts is smoothed, and abort() is called when
 //   - a face with positive signed quality before (along the input's reference
@@ -76,7 +76,9 @@ std::vector<Point> points_of(const Mesh& m)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   if(size == 0) return 0;
-  const meshimprove::Format format = (data[0] & 1) ? meshimprove::Format::obj : meshimprove::Format::off;
+  const meshimprove::Format formats[] = {meshimprove::Format::off, meshimprove::Format::obj, meshimprove::Format::ply,
+                                         meshimprove::Format::stl};
+  const meshimprove::Format format = formats[data[0] & 3];
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
 
   Mesh mesh;
