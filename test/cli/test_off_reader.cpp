@@ -2,6 +2,7 @@
 // variants of the format and on the malformed files it must refuse with a
 // message, without CGAL: the reader is header-only and generic in its point type.
 #include "off_reader.h"
+#include "reader_test_soup.h"
 
 #include <gtest/gtest.h>
 
@@ -12,17 +13,7 @@
 
 namespace {
 
-struct P
-{
-  P(double x_, double y_, double z_) : x(x_), y(y_), z(z_) {}
-  double x, y, z;
-};
-
-struct Soup
-{
-  std::vector<P> points;
-  std::vector<std::vector<std::size_t>> polygons;
-};
+using reader_test::Soup;
 
 Soup read(const std::string& text)
 {

@@ -2,6 +2,7 @@
 // both binary encodings, skipped elements and properties, and the malformed
 // files it must refuse with a one-line message. No CGAL.
 #include "ply_reader.h"
+#include "reader_test_soup.h"
 
 #include <gtest/gtest.h>
 
@@ -12,17 +13,7 @@
 
 namespace {
 
-struct P
-{
-  P(double x_, double y_, double z_) : x(x_), y(y_), z(z_) {}
-  double x, y, z;
-};
-
-struct Soup
-{
-  std::vector<P> points;
-  std::vector<std::vector<std::size_t>> polygons;
-};
+using reader_test::Soup;
 
 Soup read(const std::string& bytes)
 {
