@@ -455,16 +455,12 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     // Scratch on the stack for the usual patch (ring and star of at most 32):
     // the positions of the patch, read once, and the star's new qualities.
     constexpr std::size_t stack_patch = 32;
+    using Quality_scratch = boost::container::small_vector<double, stack_patch>;
     const Index_span ring = cm.ring(slot);
     alignas(Vec3) unsigned char patch_on_stack[sizeof(Vec3) * (stack_patch + 1)]; // uninitialised
-    double after_on_stack[stack_patch];
-    std::vector<double> after_on_heap;
-    double* after = after_on_stack;
-    if(star.size() > stack_patch)
-    {
-      after_on_heap.resize(star.size());
-      after = after_on_heap.data();
-    }
+    Quality_scratch after_buffer;
+    after_buffer.resize(star.size(), boost::container::default_init); // uninitialised, on the stack up to 32
+    double* after = after_buffer.data();
     Vec3* patch = nullptr;
     if(settings.use_safety_constraints && ring.size() <= stack_patch && cm.star_places(slot))
     {
@@ -504,14 +500,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       double best_sum = 0;
       for(std::size_t j = 0; j < star.size(); ++j) best_sum += after[j];
       // The tried step's qualities, on the stack like `after` for the usual star.
-      double trial_on_stack[stack_patch];
-      std::vector<double> trial_on_heap;
-      double* trial = trial_on_stack;
-      if(star.size() > stack_patch)
-      {
-        trial_on_heap.resize(star.size());
-        trial = trial_on_heap.data();
-      }
+      Quality_scratch trial_buffer;
+      trial_buffer.resize(star.size(), boost::container::default_init);
+      double* trial = trial_buffer.data();
       Vec3 best = kept;
       Move_decision best_decision = kept_decision;
       double factor = 1;
