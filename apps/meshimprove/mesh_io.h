@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <csignal>
@@ -145,17 +144,13 @@ inline std::vector<std::string> tokens_of(const std::string& line)
   return tokens;
 }
 
-// Empty when `token` is a finite number, else what is wrong with it. strtod,
-// unlike the stream extraction CGAL's readers use, understands "nan" and "inf",
-// and reports overflow.
+// Empty when `token` is a finite number, else what is wrong with it: the OFF
+// and PLY readers' check, which (unlike the stream extraction CGAL's readers
+// use) tells "nan", "inf" and overflow from a number.
 inline std::string coordinate_problem(const std::string& token)
 {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(token.c_str(), &end);
-  if(end == token.c_str() || *end != '\0') return in_quotes(token) + " is not a number";
-  if(!std::isfinite(v) || errno == ERANGE) return "coordinate " + in_quotes(token) + " is not a finite number";
-  return std::string();
+  double v = 0;
+  return reader_detail::parse_coordinate(token, v);
 }
 
 // The lines of a text file without comments ('#' to the end of the line) and
