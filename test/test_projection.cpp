@@ -1,8 +1,9 @@
 // Trapezium Drawing with its candidate projected onto a surface fitted to the
-// input (named parameter `projection`): tangent plane and jet.
+// input (named parameter `projection`): tangent plane, jet and the input itself.
 #include "test_support.h"
 
 #include <CGAL/Surface_mesh_improvement/generators.h>
+#include <CGAL/Surface_mesh_improvement/internal/surface_distance.h>
 #include <CGAL/Surface_mesh_improvement/measures.h>
 #include <CGAL/Surface_mesh_improvement/projection.h>
 #include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
@@ -108,7 +109,37 @@ Smoothed smooth(const Mesh& input, SMI::Projection projection, unsigned int pass
 
 const char* name(SMI::Projection p)
 {
-  return p == SMI::Projection::NONE ? "TD" : p == SMI::Projection::TANGENT_PLANE ? "TD+tangent" : "TD+jet";
+  switch(p)
+  {
+    case SMI::Projection::NONE: return "TD";
+    case SMI::Projection::TANGENT_PLANE: return "TD+tangent";
+    case SMI::Projection::JET: return "TD+jet";
+    case SMI::Projection::INPUT_SURFACE: return "TD+input";
+  }
+  return "?";
+}
+
+// meshimprove's TD: relaxed acceptance, centroid fallback and line search,
+// the moves that go beyond TD's own candidate.
+SMI::Improvement_report smooth_with_line_search(Mesh& m, SMI::Projection projection, unsigned int passes = 5)
+{
+  return SMI::trapezium_drawing(
+    m, SMI::parameters::projection(
+         projection, SMI::parameters::acceptance_rule(
+                       SMI::Acceptance::RELAXED,
+                       SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::step_halvings(
+                                 3u, SMI::parameters::step_extensions(3u, params::number_of_iterations(passes)))))));
+}
+
+// Largest distance of the vertices of `m` to the faces of `input`.
+double largest_distance_to(const Mesh& m, const Mesh& input)
+{
+  const SMI::internal::Surface_distance surface(input, get(CGAL::vertex_point, input));
+  double d = 0;
+  for(auto v : vertices(m))
+    d = std::max(d, surface.distance(SMI::internal::to_vec3(m.point(v))));
+  return d;
 }
 
 } // namespace
@@ -197,7 +228,51 @@ TEST(Projection, JetKeepsAnIrregularCylinder)
   EXPECT_LT(e[2].mean * 10, e[0].mean);
 }
 
-// A plane is its own tangent plane and jet: both options leave TD's result bit for bit.
+// The jet also takes the steps TD's candidate does not give: those of the
+// line search and of the centroid fallback stay on the fitted surface, so the
+// sphere's bound holds for meshimprove's TD too.
+TEST(Projection, JetKeepsTheSphereThroughTheLineSearch)
+{
+  Mesh input;
+  SMI::make_jittered_sphere(3, 1.0, 0.4, 5, input);
+  const double edge = mean_edge_length(input);
+  Mesh td = input, jet = input;
+  const auto td_report = smooth_with_line_search(td, SMI::Projection::NONE);
+  const auto jet_report = smooth_with_line_search(jet, SMI::Projection::JET);
+  const Error e_td = radius_error(td, sphere_distance), e_jet = radius_error(jet, sphere_distance);
+  std::cout << "sphere, line search, radius error mean/max: TD " << e_td.mean << " / " << e_td.max << ", TD+jet "
+            << e_jet.mean << " / " << e_jet.max << std::endl;
+  ASSERT_GT(jet_report.number_of_moves(), 0u);
+  EXPECT_GT(td_report.number_of_moves(), 0u);
+  EXPECT_LT(e_jet.max, 1.5 * std::pow(edge, 4)); // the bound of JetKeepsTheSphere
+  EXPECT_LT(e_jet.max * 10, e_td.max);
+  EXPECT_EQ(SMI::quality_statistics(jet).inverted_faces, 0u);
+}
+
+// INPUT_SURFACE: every vertex ends on the input's faces, to rounding, through
+// the line search and the centroid fallback too, and the quality still rises.
+TEST(Projection, InputSurfaceKeepsEveryVertexOnTheInput)
+{
+  Mesh input;
+  SMI::make_jittered_sphere(3, 1.0, 0.4, 5, input);
+  const double before = SMI::quality_statistics(input).mean_quality;
+  Mesh td = input, on_input = input;
+  smooth_with_line_search(td, SMI::Projection::NONE);
+  const SMI::Improvement_report report = smooth_with_line_search(on_input, SMI::Projection::INPUT_SURFACE);
+  const double td_distance = largest_distance_to(td, input), distance = largest_distance_to(on_input, input);
+  const double gain = SMI::quality_statistics(on_input).mean_quality - before;
+  std::cout << "sphere, line search, largest distance to the input: TD " << td_distance << ", TD+input " << distance
+            << "; quality gain " << gain << " (TD " << SMI::quality_statistics(td).mean_quality - before << ")"
+            << std::endl;
+  EXPECT_GT(report.number_of_moves(), num_vertices(input)); // more than one move a vertex over the 5 passes
+  EXPECT_GT(td_distance, 1e-4);  // without it the vertices leave the facets...
+  EXPECT_LT(distance, 1e-12);    // ...with it they stay on them (radius 1: rounding is about 1e-16)
+  EXPECT_GT(gain, 0.);
+  EXPECT_EQ(SMI::quality_statistics(on_input).inverted_faces, 0u);
+  EXPECT_EQ(report.number_of_projection_fallbacks, 0u);
+}
+
+// A plane is its own tangent plane, jet and input surface: the options leave TD's result bit for bit.
 TEST(Projection, PlaneMeshesAreUnaffected)
 {
   const std::function<double(double, double)> planes[] = {[](double, double) { return 0.0; },
@@ -208,7 +283,7 @@ TEST(Projection, PlaneMeshesAreUnaffected)
     SMI::make_height_field_grid(20, plane, 0.24, 11, input);
     const Smoothed td = smooth(input, SMI::Projection::NONE);
     ASSERT_GT(td.report.number_of_moves(), 0u);
-    for(SMI::Projection p : {SMI::Projection::TANGENT_PLANE, SMI::Projection::JET})
+    for(SMI::Projection p : {SMI::Projection::TANGENT_PLANE, SMI::Projection::JET, SMI::Projection::INPUT_SURFACE})
     {
       const Smoothed r = smooth(input, p);
       EXPECT_EQ(positions(r.mesh), positions(td.mesh)) << name(p);

@@ -143,7 +143,7 @@ void print_main_help(std::ostream& os)
         "  meshimprove smooth [--method M] [--iterations N] [--threads N] [--quiet] [--in-place]\n"
         "                     [--acceptance A] [--step-halvings N] [--max-deviation R]\n"
         "                     [--max-normal-change D] [--min-gain Q] [--slide-border]\n"
-        "                     [--sharp-angle D [--max-crease-change D]] [--project none|tangent|jet]\n"
+        "                     [--sharp-angle D [--max-crease-change D]] [--project none|tangent|jet|input]\n"
         "                     [--report FILE] [--png FILE.png] IN OUT\n"
         "  meshimprove quality IN [--json]\n"
         "  meshimprove compare ORIGINAL RESULT [--json]\n"
@@ -214,11 +214,13 @@ void print_smooth_help(std::ostream& os)
         "  --project P      (--method td only) where TD's candidate position goes before\n"
         "                   the quality check: none (the paper's TD, the default), tangent\n"
         "                   (the move projected onto the tangent plane of IN at the\n"
-        "                   vertex) or jet (onto a degree-3 polynomial surface fitted to\n"
+        "                   vertex), jet (onto a degree-3 polynomial surface fitted to\n"
         "                   the 2-ring of the vertex in IN, CGAL's Monge_via_jet_fitting),\n"
-        "                   so that the vertices stay on the smooth surface IN samples.\n"
-        "                   The summary and the report count the vertices that fell\n"
-        "                   back (jet: to degree 2, or to plain TD; tangent: to plain TD)\n"
+        "                   so that the vertices stay on the smooth surface IN samples,\n"
+        "                   or input (to the closest point of IN's faces: the vertices\n"
+        "                   slide on IN, whose shape is kept to rounding). The summary\n"
+        "                   and the report count the vertices that fell back (jet: to\n"
+        "                   degree 2, or to plain TD; tangent: to plain TD)\n"
         "  -h, --help       show this help\n"
         "\n"
         "Control of the moves (every method; each is off unless given):\n";
@@ -763,6 +765,7 @@ const char* projection_name(SMI::Projection p)
     case SMI::Projection::NONE: return "none";
     case SMI::Projection::TANGENT_PLANE: return "tangent";
     case SMI::Projection::JET: return "jet";
+    case SMI::Projection::INPUT_SURFACE: return "input";
   }
   return "none";
 }
@@ -774,6 +777,7 @@ const char* projection_fallback_meaning(SMI::Projection p)
     case SMI::Projection::NONE: return "no projection";
     case SMI::Projection::TANGENT_PLANE: return "no tangent plane: plain TD";
     case SMI::Projection::JET: return "a degree-2 jet, or none and plain TD";
+    case SMI::Projection::INPUT_SURFACE: return "none: every vertex has the input surface";
   }
   return "";
 }
@@ -942,8 +946,10 @@ int run_smooth(const std::vector<std::string>& args)
       options.projection = SMI::Projection::TANGENT_PLANE;
     else if(*p == "jet")
       options.projection = SMI::Projection::JET;
+    else if(*p == "input")
+      options.projection = SMI::Projection::INPUT_SURFACE;
     else
-      throw usage_error(command, "option '--project' needs none, tangent or jet, got '" + *p + "'");
+      throw usage_error(command, "option '--project' needs none, tangent, jet or input, got '" + *p + "'");
     if(std::string(method->name) != "td")
       throw usage_error(command, "option '--project' works with --method td only, not with " + std::string(method->name));
     if(options.projection == SMI::Projection::JET && !has_jet)

@@ -1990,6 +1990,7 @@ std::string projection_name(SMI::Projection p)
     case SMI::Projection::NONE: return "none";
     case SMI::Projection::TANGENT_PLANE: return "tangent";
     case SMI::Projection::JET: return "jet";
+    case SMI::Projection::INPUT_SURFACE: return "input surface";
   }
   return "?";
 }
@@ -2001,6 +2002,7 @@ std::vector<SMI::Projection> available_projections()
 #ifdef CGAL_EIGEN3_ENABLED
   p.push_back(SMI::Projection::JET);
 #endif
+  p.push_back(SMI::Projection::INPUT_SURFACE);
   return p;
 }
 
@@ -2469,6 +2471,15 @@ void run_quality(Context& ctx)
          m, SMI::parameters::acceptance_rule(
               relaxed, SMI::parameters::centroid_fallback(
                          true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np_of(p, h))))));
+     }},
+    {"TD relaxed + centroid fallback + line search + input-surface projection", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::step_halvings(
+                                 3u, SMI::parameters::step_extensions(
+                                       3u, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h)))))));
      }},
 #ifdef CGAL_EIGEN3_ENABLED
     {"TD relaxed + centroid fallback + line search + jet projection", false, false,

@@ -1706,12 +1706,30 @@ TEST_F(Cli, ProjectLeavesAPlaneMeshAsPlainTdDoes)
 {
   ok("generate plane --size 12 --quiet " + q(file("plane.off")));
   ok("smooth --quiet --iterations 3 " + q(file("plane.off")) + " " + q(file("plain.off")));
-  for(const char* p : {"tangent", "jet"})
+  for(const char* p : {"tangent", "jet", "input"})
   {
     if(std::string(p) == "jet" && !built_with(*this, "jet")) continue;
     ok("smooth --quiet --iterations 3 --project " + std::string(p) + " " + q(file("plane.off")) + " " + q(file("p.off")));
     EXPECT_EQ(read_file(file("p.off")), read_file(file("plain.off"))) << p;
   }
+}
+
+TEST_F(Cli, ProjectInputKeepsTheVerticesOnTheInputFacets)
+{
+  ok("generate cubic --size 24 --quiet " + q(file("grid.off")));
+  const std::string in = q(file("grid.off"));
+  ok("smooth --quiet " + in + " " + q(file("td.off")));
+  ok("smooth --quiet --project input " + in + " " + q(file("input.off")));
+  // compare's deviation: the distance of the result's vertices to the faces of IN.
+  const std::string td = ok("compare --json " + in + " " + q(file("td.off")));
+  const std::string on_input = ok("compare --json " + in + " " + q(file("input.off")));
+  const double td_deviation = json_number(td, "max", td.find("\"relative_deviation\""));
+  const double deviation = json_number(on_input, "max", on_input.find("\"relative_deviation\""));
+  EXPECT_GT(td_deviation, 1e-6) << td;       // td's vertices leave the facets of the cubic surface...
+  EXPECT_LT(deviation, 1e-12) << on_input;   // ...these stay on them, to rounding
+  // and the quality still rises
+  EXPECT_GT(json_number(on_input, "mean_quality", on_input.find("\"quality_result\"")),
+            json_number(on_input, "mean_quality", on_input.find("\"quality_original\"")));
 }
 
 TEST_F(Cli, BadRenderReportPngAndProjectValuesGiveOneLineErrors)
@@ -1721,7 +1739,7 @@ TEST_F(Cli, BadRenderReportPngAndProjectValuesGiveOneLineErrors)
   const std::vector<std::tuple<std::string, int, std::string>> cases = {
     {"smooth --method bds --project jet " + in + " " + out, 1, "--method td only"},
     {"smooth --method laplacian --project none " + in + " " + out, 1, "--method td only"},
-    {"smooth --project sideways " + in + " " + out, 1, "none, tangent or jet"},
+    {"smooth --project sideways " + in + " " + out, 1, "none, tangent, jet or input"},
     {"smooth --project " + in + " " + out, 1, "expected IN and OUT"},
     {"smooth --png " + q(file("p.jpg")) + " " + in + " " + out, 1, ".png"},
     {"smooth --report " + out + " " + in + " " + out, 1, "--report"},

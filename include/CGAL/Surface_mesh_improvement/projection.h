@@ -27,7 +27,11 @@ enum class Projection
   TANGENT_PLANE,
   /// the candidate projected onto a jet (osculating polynomial) fitted to the
   /// input 2-ring of the vertex with `CGAL::Monge_via_jet_fitting`; needs Eigen
-  JET
+  JET,
+  /// the candidate moved to the closest point of the input mesh itself (its
+  /// faces, as they were before the call): the vertices slide on the input
+  /// facets, as BDS keeps them, and the shape of the input is kept to rounding
+  INPUT_SURFACE
 };
 
 } // namespace Surface_mesh_improvement

@@ -59,6 +59,12 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
     report.number_of_projection_fallbacks = rule.number_of_fallbacks();
     report.number_of_unprojected_vertices = rule.number_of_fallbacks();
   }
+  else if(projection == Projection::INPUT_SURFACE)
+  {
+    const Input_surface_projection_rule<Trapezium_rule, Vertex_index_map> rule(Trapezium_rule(), pmesh, vpm, vim,
+                                                                               prepared, parallel);
+    report = run_smoother<ConcurrencyTag>(vertex_range, pmesh, rule, np, /*safety_by_default=*/true);
+  }
 #ifdef CGAL_EIGEN3_ENABLED
   else
   {
@@ -248,12 +254,23 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *                       (`find_package(Eigen3 3.3 REQUIRED NO_MODULE)` and `include(CGAL_Eigen3_support)` in CMake);
  *                       without it, `Projection::JET` throws `std::invalid_argument`.
  *
- *                     With either option, a vertex whose input 2-ring lies in one plane (to `1e-12` times its
- *                     radius) keeps `c`: the plane is its own jet and tangent plane and `c` lies in it already, so
- *                     a plane mesh is smoothed bit for bit as with `Projection::NONE`. Only the candidates of TD
- *                     are projected: the moves the smoother makes by itself (along feature and border curves, and
- *                     the untangling step of a star that holds an inverted face when TD's candidate fails) are
- *                     not.}
+ *                     - `Projection::INPUT_SURFACE`: `c` is moved to the closest point of the input mesh (its
+ *                       faces as they were before the call, fan-triangulated, in a `CGAL::AABB_tree`), as BDS
+ *                       keeps its vertices: the vertices slide on the input facets, so that the distance to the
+ *                       input stays at rounding level, at the price of one closest-point query per tried
+ *                       position and of the tree (built once per call). Use it when the
+ *                       input's facets are the shape to keep (a tessellated CAD model, a mesh before a
+ *                       simulation); `JET` when the input approximates a smooth surface.
+ *
+ *                     With any option, a vertex whose input 2-ring lies in one plane (to `1e-12` times its
+ *                     radius) keeps `c`: the plane is its own jet, tangent plane and input surface and `c` lies in
+ *                     it already, so a plane mesh is smoothed bit for bit as with `Projection::NONE`. With `JET`
+ *                     and `INPUT_SURFACE` every other position the smoother tries at a surface vertex is
+ *                     projected the same way: the shortened steps of `step_halvings`, the lengthened steps of
+ *                     `step_extensions`, and the centroid of `centroid_fallback` and of the untangling step, so
+ *                     that every move of a surface vertex ends on the surface (the moves of `TANGENT_PLANE` stay
+ *                     in the tangent plane by themselves). The moves along feature and border curves are not
+ *                     projected: they follow the chord of their curve neighbours.}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{callback}
  *     \cgalParamDescription{a mechanism to follow the progress of the algorithm and to stop it}

@@ -32,6 +32,8 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -129,6 +131,23 @@ std::vector<std::vector<std::uint32_t>> colour_classes(const Compact& cm,
   }
   return classes;
 }
+
+// Whether a position rule puts positions onto a surface of its own, with
+// `rule.project(v, mesh, p)` (the jet and input-surface projections of
+// projection_rule.h): the engine then puts there every position it tries at a
+// surface vertex, the shortened and lengthened steps and the centroid
+// fallback too, not only the rule's candidates, so that every move ends on it.
+template <class Rule, class vertex_descriptor, class Compact, class = void>
+struct Has_projection : std::false_type
+{
+};
+template <class Rule, class vertex_descriptor, class Compact>
+struct Has_projection<Rule, vertex_descriptor, Compact,
+                      decltype(std::declval<const Rule&>().project(std::declval<vertex_descriptor>(),
+                                                                   std::declval<const Compact&>(),
+                                                                   std::declval<Vec3&>()))> : std::true_type
+{
+};
 
 // The shared node-movement loop. Every smoother of the package is a position
 // rule run by this engine: the rule says where a vertex would like to go, the
@@ -467,13 +486,28 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       patch = new(patch_on_stack) Vec3(decision.old_position);
       for(std::size_t k = 0; k < ring.size(); ++k) new(patch + k + 1) Vec3(cm.point(ring[k]));
     }
+    // A rule with a surface of its own gets the other positions tried at a
+    // surface vertex put there too (see Has_projection); a curve vertex keeps to its chord.
+    auto onto_rule_surface = [&](Vec3& p) {
+      if constexpr(Has_projection<PositionRule, vertex_descriptor, Compact>::value)
+      {
+        if(!cm.on_curve(slot)) rule.project(v, cm, p);
+      }
+      else
+        (void)p;
+    };
     // Tries `target` and, with step control, points halfway there, a quarter...
     auto try_towards = [&](const Vec3& target) {
       const Vec3 step = target - decision.old_position;
       double fraction = 1;
       for(unsigned int attempt = 0; attempt <= settings.step_halvings; ++attempt, fraction *= 0.5)
       {
-        const Vec3 tried = attempt == 0 ? target : decision.old_position + step * fraction;
+        Vec3 tried = target;
+        if(attempt > 0)
+        {
+          tried = decision.old_position + step * fraction;
+          onto_rule_surface(tried);
+        }
         cm.set_point(self, tried);
         if(patch) patch[0] = tried;
         if(((bound_deviation || bound_normals) && !within_bounds(slot)) || !keeps_creases(slot))
@@ -509,7 +543,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       for(unsigned int e = 0; e < settings.step_extensions; ++e)
       {
         factor *= 2;
-        const Vec3 tried = decision.old_position + step * factor;
+        Vec3 tried = decision.old_position + step * factor;
+        onto_rule_surface(tried);
         cm.set_point(self, tried);
         if(patch) patch[0] = tried;
         if(((bound_deviation || bound_normals) && !within_bounds(slot)) || !keeps_creases(slot)) break;
@@ -551,7 +586,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       if(count > 0)
       {
         const Vec3 move = centroid * (1.0 / double(count)) - decision.old_position;
-        if(try_towards(decision.old_position + move - normal * dot(move, normal))) extend();
+        Vec3 target = decision.old_position + move - normal * dot(move, normal);
+        onto_rule_surface(target);
+        if(try_towards(target)) extend();
       }
     }
     if(decision.accepted)

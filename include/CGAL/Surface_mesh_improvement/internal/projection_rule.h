@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_PROJECTION_RULE_H
 
 #include <CGAL/Surface_mesh_improvement/internal/mesh_access.h>
+#include <CGAL/Surface_mesh_improvement/internal/surface_distance.h>
 #include <CGAL/Surface_mesh_improvement/internal/tangent_plane.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
 
@@ -28,6 +29,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -36,9 +40,11 @@ namespace internal {
 
 // Rule decorators that put the candidate of an inner position rule (TD) onto a
 // surface built once per call from the input positions: the tangent plane of
-// the input at the vertex, or a jet fitted to its input 2-ring. The engine is
-// not involved: the decorator is a position rule like any other, and the data
-// it reads is frozen before the first move, so it is safe to call concurrently.
+// the input at the vertex, a jet fitted to its input 2-ring, or the input mesh
+// itself. Each is a position rule like any other, and the data it reads is
+// frozen before the first move, so it is safe to call concurrently; the jet and
+// the input surface also offer project(), which the engine applies to the
+// other positions it tries (see Has_projection).
 
 // What the decorator does at a vertex, decided once per call.
 enum class Projection_kind : unsigned char
@@ -48,7 +54,8 @@ enum class Projection_kind : unsigned char
   FALLBACK,     // no usable surface: the inner candidate as it is
   PLANE,        // tangent plane of the input
   JET_2,        // jet of degree 2
-  JET_3         // jet of degree 3
+  JET_3,        // jet of degree 3
+  SURFACE       // the input mesh itself (closest point)
 };
 
 // Relative distance (to the radius of the neighbourhood) under which the input
@@ -392,10 +399,19 @@ public:
   bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
   {
     if(!inner_(v, mesh, candidate)) return false;
-    const std::size_t i = get(vim_, v);
-    if(i >= kind_.size() || (kind_[i] != Projection_kind::JET_3 && kind_[i] != Projection_kind::JET_2)) return true;
-    candidate = jet_[i].project(candidate);
+    project(v, mesh, candidate);
     return true;
+  }
+
+  // `p` onto the jet of `v` (when it has one): the engine asks this for the
+  // other positions it tries at `v` (shortened and lengthened steps, the
+  // centroid fallback), so that every move ends on the fitted surface.
+  template <class vertex_descriptor, class Compact>
+  void project(vertex_descriptor v, const Compact&, Vec3& p) const
+  {
+    const std::size_t i = get(vim_, v);
+    if(i < kind_.size() && (kind_[i] == Projection_kind::JET_3 || kind_[i] == Projection_kind::JET_2))
+      p = jet_[i].project(p);
   }
 
   // Prepared vertices that did not get a jet of the wanted degree: degree 2
@@ -416,6 +432,55 @@ private:
 };
 
 #endif // CGAL_EIGEN3_ENABLED
+
+// INPUT_SURFACE: the inner candidate moved to the closest point of the input
+// mesh (its faces, fan-triangulated, frozen in an AABB tree before the first
+// move), as BDS keeps its vertices: the vertices then slide on the input
+// facets and the shape of the input is kept exactly, to rounding. The engine
+// asks project() for the other positions it tries too (see Jet_projection_rule).
+// A vertex whose input 2-ring lies in one plane keeps the candidate, which
+// lies in that plane already (see flat_neighbourhood_tolerance).
+template <class InnerRule, class VertexIndexMap>
+class Input_surface_projection_rule
+{
+public:
+  template <class PolygonMesh, class VertexPointMap, class VertexList>
+  Input_surface_projection_rule(const InnerRule& inner, const PolygonMesh& pmesh, VertexPointMap vpm,
+                                VertexIndexMap vim, const VertexList& vs, bool parallel)
+    : inner_(inner), vim_(vim), surface_(std::make_shared<const Surface_distance>(pmesh, vpm))
+  {
+    kind_.assign(index_bound(vertices(pmesh), vim), Projection_kind::NOT_PREPARED);
+    using Scratch = Input_neighbourhood<PolygonMesh, VertexPointMap>;
+    prepare_all<Scratch>(vs, parallel, [&](auto v, Scratch& s) {
+      s.build(v, pmesh, vpm);
+      kind_[get(vim_, v)] = is_flat_neighbourhood(s.points, s.points[0], s.normal) ? Projection_kind::FLAT
+                                                                                    : Projection_kind::SURFACE;
+    });
+  }
+
+  template <class vertex_descriptor, class Compact>
+  bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
+  {
+    if(!inner_(v, mesh, candidate)) return false;
+    project(v, mesh, candidate);
+    return true;
+  }
+
+  template <class vertex_descriptor, class Compact>
+  void project(vertex_descriptor v, const Compact&, Vec3& p) const
+  {
+    const std::size_t i = get(vim_, v);
+    if(i < kind_.size() && kind_[i] == Projection_kind::SURFACE) p = surface_->closest_point(p);
+  }
+
+  Projection_kind kind(std::size_t i) const { return kind_[i]; }
+
+private:
+  InnerRule inner_;
+  VertexIndexMap vim_;
+  std::shared_ptr<const Surface_distance> surface_; // shared: the tree cannot be copied, the rule can
+  std::vector<Projection_kind> kind_;               // by vertex index
+};
 
 } // namespace internal
 } // namespace Surface_mesh_improvement
