@@ -2472,6 +2472,17 @@ void run_quality(Context& ctx)
               relaxed, SMI::parameters::centroid_fallback(
                          true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np_of(p, h))))));
      }},
+    {"TD relaxed + input-surface projection", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(relaxed, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))));
+     }},
+    {"TD relaxed + centroid fallback + input-surface projection", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h)))));
+     }},
     {"TD relaxed + centroid fallback + line search + input-surface projection", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(
