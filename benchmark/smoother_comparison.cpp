@@ -420,7 +420,7 @@ int main(int argc, char** argv)
   // --- side by side
   struct Row { std::string name; double seconds; std::string load; unsigned runs; };
   std::vector<Row> rows;
-  double td_setup = -1, jet_setup = -1, td_jet = -1;
+  double td_setup = -1, jet_setup = -1, td_jet = -1, surface_setup = -1, td_surface = -1, td_plain = -1;
   std::size_t jet_fallbacks = 0;
   double vertex_iterations = 0;
   std::size_t compared_vertices = 0;
@@ -467,6 +467,7 @@ int main(int argc, char** argv)
     run("TD, quality check, 1 thread", repeats, on_copy([&](Mesh& m) {
           td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
         }));
+    td_plain = rows.back().seconds;
     std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
     for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
       std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
@@ -525,6 +526,17 @@ int main(int argc, char** argv)
       jet_fallbacks = jet_report.number_of_projection_fallbacks;
     }
 #endif
+    // The input-surface projection: an AABB tree of the input per call, and
+    // one closest-point query per tried position.
+    surface_setup = on_copy([](Mesh& m) {
+      SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE).number_of_iterations(0));
+    })();
+    std::cout << "  TD + input-surface set-up of a call (0 passes, AABB tree included): " << format("%.3f", surface_setup)
+              << " s" << std::endl;
+    run("TD + input-surface projection, 1 thread", 1, on_copy([&](Mesh& m) {
+          SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE).number_of_iterations(passes));
+        }));
+    td_surface = rows.back().seconds;
     if(!only_td)
     {
       run("Laplacian (this package), 1 thread", repeats, on_copy([&](Mesh& m) {
@@ -593,6 +605,12 @@ int main(int argc, char** argv)
             << jet_fallbacks << " vertices fell back.\n";
     else
       table << "The jet projection row needs Eigen (CGAL::Eigen3_support): not built.\n";
+    if(surface_setup >= 0)
+      table << "With `projection(Projection::INPUT_SURFACE)` the set-up is " << format("%.3f", surface_setup)
+            << " s (the input's AABB tree and the flatness test of every 2-ring: about "
+            << format("%.3f", surface_setup - td_setup) << " s more); the passes then take "
+            << format("%.3f", td_surface - surface_setup) << " s, against " << format("%.3f", td_plain - td_setup)
+            << " s without projection (one closest-point query per tried position).\n";
     table << "Peak resident memory of the process after the comparison: " << format("%.1f", peak_resident_mib())
           << " MiB.\n\n";
     emit(table.str(), out_dir, "comparison.md");
@@ -693,6 +711,9 @@ int main(int argc, char** argv)
   }
   else
     targets << "| time per vertex-iteration spread, memory ratio | not measured (no --scaling) | not measured |\n";
+  if(compared_vertices > 0 && td_surface > 0)
+    targets << "\n(TD + input-surface projection on " << compared_vertices << " vertices: "
+            << format("%.2f", td_surface / td1) << "x the time of TD alone.)\n";
   if(compared_vertices > 0 && td_jet > 0)
     targets << "\n(TD + jet projection on " << compared_vertices << " vertices: " << format("%.2f", td_jet / td1)
             << "x the time of TD alone.)\n";
