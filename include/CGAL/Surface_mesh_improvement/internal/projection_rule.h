@@ -434,27 +434,36 @@ private:
 #endif // CGAL_EIGEN3_ENABLED
 
 // INPUT_SURFACE: the inner candidate moved to the closest point of the input
-// mesh (its faces, fan-triangulated, frozen in an AABB tree before the first
-// move), as BDS keeps its vertices: the vertices then slide on the input
-// facets and the shape of the input is kept exactly, to rounding. The engine
-// asks project() for the other positions it tries too (see Jet_projection_rule).
-// A vertex whose input 2-ring lies in one plane keeps the candidate, which
-// lies in that plane already (see flat_neighbourhood_tolerance).
-template <class InnerRule, class VertexIndexMap>
+// mesh (its faces, fan-triangulated, frozen before the first move), as BDS
+// keeps its vertices: the vertices then slide on the input facets and the
+// shape of the input is kept exactly, to rounding. The closest point is first
+// looked for among the input faces around the vertex (Surface_distance::
+// closest_point_near()), where a point that moved within its star has it, and
+// in the AABB tree of the whole input only when it lies on their outline: one
+// descent of the tree per query took 15 times the time of a TD visit on the
+// benchmark mesh. The engine asks project() for the other positions it tries
+// too (see Has_projection). A vertex whose input 2-ring lies in one plane keeps
+// the candidate, which lies in that plane already (flat_neighbourhood_tolerance).
+template <class InnerRule, class PolygonMesh, class VertexIndexMap, class FaceIndexMap>
 class Input_surface_projection_rule
 {
 public:
-  template <class PolygonMesh, class VertexPointMap, class VertexList>
+  template <class VertexPointMap, class VertexList>
   Input_surface_projection_rule(const InnerRule& inner, const PolygonMesh& pmesh, VertexPointMap vpm,
-                                VertexIndexMap vim, const VertexList& vs, bool parallel)
-    : inner_(inner), vim_(vim), surface_(std::make_shared<const Surface_distance>(pmesh, vpm))
+                                VertexIndexMap vim, FaceIndexMap fim, const VertexList& vs, bool parallel)
+    : inner_(inner), pmesh_(pmesh), vim_(vim), fim_(fim),
+      surface_(std::make_shared<const Surface_distance>(pmesh, vpm, fim))
   {
-    kind_.assign(index_bound(vertices(pmesh), vim), Projection_kind::NOT_PREPARED);
+    const std::size_t n = index_bound(vertices(pmesh), vim);
+    kind_.assign(n, Projection_kind::NOT_PREPARED);
+    input_position_.assign(n, Vec3());
     using Scratch = Input_neighbourhood<PolygonMesh, VertexPointMap>;
     prepare_all<Scratch>(vs, parallel, [&](auto v, Scratch& s) {
+      const std::size_t i = get(vim_, v);
       s.build(v, pmesh, vpm);
-      kind_[get(vim_, v)] = is_flat_neighbourhood(s.points, s.points[0], s.normal) ? Projection_kind::FLAT
-                                                                                    : Projection_kind::SURFACE;
+      input_position_[i] = s.points[0];
+      kind_[i] = is_flat_neighbourhood(s.points, s.points[0], s.normal) ? Projection_kind::FLAT
+                                                                         : Projection_kind::SURFACE;
     });
   }
 
@@ -470,16 +479,23 @@ public:
   void project(vertex_descriptor v, const Compact&, Vec3& p) const
   {
     const std::size_t i = get(vim_, v);
-    if(i < kind_.size() && kind_[i] == Projection_kind::SURFACE) p = surface_->closest_point(p);
+    if(i >= kind_.size() || kind_[i] != Projection_kind::SURFACE) return;
+    boost::container::small_vector<std::size_t, 16> star;
+    for(auto f : CGAL::faces_around_target(halfedge(v, pmesh_), pmesh_))
+      if(f != boost::graph_traits<PolygonMesh>::null_face()) star.push_back(std::size_t(get(fim_, f)));
+    p = surface_->closest_point_near(p, input_position_[i], star);
   }
 
   Projection_kind kind(std::size_t i) const { return kind_[i]; }
 
 private:
   InnerRule inner_;
+  const PolygonMesh& pmesh_; // its connectivity only: the positions are frozen in surface_
   VertexIndexMap vim_;
+  FaceIndexMap fim_;
   std::shared_ptr<const Surface_distance> surface_; // shared: the tree cannot be copied, the rule can
   std::vector<Projection_kind> kind_;               // by vertex index
+  std::vector<Vec3> input_position_;                // by vertex index
 };
 
 } // namespace internal
