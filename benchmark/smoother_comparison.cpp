@@ -526,8 +526,8 @@ int main(int argc, char** argv)
       jet_fallbacks = jet_report.number_of_projection_fallbacks;
     }
 #endif
-    // The input-surface projection: an AABB tree of the input per call, and
-    // one closest-point query per tried position.
+    // The input-surface projection: the input's triangles frozen per call, and
+    // one closest-point query per tried position (local, or in the AABB tree).
     surface_setup = on_copy([](Mesh& m) {
       SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE).number_of_iterations(0));
     })();
@@ -607,10 +607,11 @@ int main(int argc, char** argv)
       table << "The jet projection row needs Eigen (CGAL::Eigen3_support): not built.\n";
     if(surface_setup >= 0)
       table << "With `projection(Projection::INPUT_SURFACE)` the set-up is " << format("%.3f", surface_setup)
-            << " s (the input's AABB tree and the flatness test of every 2-ring: about "
+            << " s (the frozen triangles of the input and the flatness test of every 2-ring: about "
             << format("%.3f", surface_setup - td_setup) << " s more); the passes then take "
             << format("%.3f", td_surface - surface_setup) << " s, against " << format("%.3f", td_plain - td_setup)
-            << " s without projection (one closest-point query per tried position).\n";
+            << " s without projection (a closest point among the input faces around the vertex for every "
+            << "tried position, in the AABB tree of the whole input for the few that fall on their outline).\n";
     table << "Peak resident memory of the process after the comparison: " << format("%.1f", peak_resident_mib())
           << " MiB.\n\n";
     emit(table.str(), out_dir, "comparison.md");
