@@ -29,8 +29,9 @@ enum class Projection
   /// input 2-ring of the vertex with `CGAL::Monge_via_jet_fitting`; needs Eigen
   JET,
   /// the candidate moved to the closest point of the input mesh itself (its
-  /// faces, as they were before the call): the vertices slide on the input
-  /// facets, as BDS keeps them, and the shape of the input is kept to rounding
+  /// faces, as they were before the call; those around the vertex first): the
+  /// vertices slide on the input facets, as BDS keeps them, and the shape of
+  /// the input is kept to rounding
   INPUT_SURFACE
 };
 

@@ -439,9 +439,9 @@ private:
 // shape of the input is kept exactly, to rounding. The closest point is first
 // looked for among the input faces around the vertex (Surface_distance::
 // closest_point_near()), where a point that moved within its star has it, and
-// in the AABB tree of the whole input only when it lies on their outline: one
-// descent of the tree per query took 15 times the time of a TD visit on the
-// benchmark mesh. The engine asks project() for the other positions it tries
+// in the AABB tree of the whole input only when it lies on their outline: with
+// one descent of the tree per query, the passes took about 15 times as long as
+// plain TD's on the benchmark mesh. The engine asks project() for the other positions it tries
 // too (see Has_projection). A vertex whose input 2-ring lies in one plane keeps
 // the candidate, which lies in that plane already (flat_neighbourhood_tolerance).
 template <class InnerRule, class PolygonMesh, class VertexIndexMap, class FaceIndexMap>

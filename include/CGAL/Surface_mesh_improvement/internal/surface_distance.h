@@ -111,8 +111,10 @@ public:
   // `fim`) are `star`: the closest point of the star's triangles when it lies
   // inside them or on a side through `centre`, as for a point that moved
   // within its star; otherwise (it lies on the star's outline, so a face
-  // beyond may be closer) the closest point of the whole surface. Some tens
-  // of triangles instead of a descent of the tree for nearly every query.
+  // beyond may be closer) the closest point of the whole surface. A handful
+  // of triangles instead of a descent of the tree for nearly every query; and
+  // a point inside its star stays on its own sheet of the surface even where
+  // another sheet (the far side of a thin part) is closer.
   template <class FaceIndexRange>
   Vec3 closest_point_near(const Vec3& p, const Vec3& centre, const FaceIndexRange& star) const
   {
@@ -149,8 +151,9 @@ private:
   static K::Point_3 point(const Vec3& p) { return {p.x, p.y, p.z}; }
 
   // The tree is built at the first query that needs it (once, whatever the
-  // number of threads asking): closest_point_near() seldom does, and on a
-  // million triangles the tree takes longer to build than TD's passes.
+  // number of threads asking): closest_point_near() seldom does. Deferring it
+  // took the set-up of an input-surface TD call on the benchmark mesh (828,673
+  // vertices) from 2.49 s to 1.63 s.
   const Tree& tree() const
   {
     std::call_once(tree_built_, [this] {
