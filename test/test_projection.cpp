@@ -272,6 +272,88 @@ TEST(Projection, InputSurfaceKeepsEveryVertexOnTheInput)
   EXPECT_EQ(report.number_of_projection_fallbacks, 0u);
 }
 
+// The point-triangle routine of the input-surface projection against CGAL's
+// distance, on random triangles (thin ones included) and query points all around.
+TEST(Projection, ClosestPointOnTriangleIsCGALsDistance)
+{
+  namespace I = SMI::internal;
+  SMI::Portable_random random(17);
+  const auto point = [&](double spread) {
+    return I::Vec3(random.uniform(-spread, spread), random.uniform(-spread, spread), random.uniform(-spread, spread));
+  };
+  int parts[7] = {0, 0, 0, 0, 0, 0, 0};
+  for(int k = 0; k < 20000; ++k)
+  {
+    const I::Vec3 a = point(1), b = point(1), c = k % 4 == 0 ? a + (b - a) * 0.3 + point(1e-3) : point(1);
+    const I::Vec3 p = point(2);
+    I::Triangle_part part;
+    const I::Vec3 q = I::closest_point_on_triangle(p, a, b, c, part);
+    ++parts[int(part)];
+    const double expected = CGAL::squared_distance(Point(p.x, p.y, p.z), Epick::Triangle_3(Point(a.x, a.y, a.z),
+                                                                                         Point(b.x, b.y, b.z),
+                                                                                         Point(c.x, c.y, c.z)));
+    ASSERT_NEAR(I::squared_length(q - p), expected, 1e-9 * (1 + expected)) << k;
+    // q is on the triangle: its barycentric coordinates are in [0, 1] (to rounding).
+    const I::Vec3 n = I::cross(b - a, c - a);
+    const double area = I::squared_length(n);
+    if(area < 1e-12) continue;
+    const double u = I::dot(I::cross(c - b, q - b), n) / area, v = I::dot(I::cross(a - c, q - c), n) / area;
+    ASSERT_GE(u, -1e-9) << k;
+    ASSERT_GE(v, -1e-9) << k;
+    ASSERT_LE(u + v, 1 + 1e-9) << k;
+    if(part == I::Triangle_part::INSIDE) ASSERT_NEAR(I::length(I::cross(q - p, n)), 0., 1e-9 * std::sqrt(area)) << k;
+  }
+  for(int count : parts) EXPECT_GT(count, 0); // every corner, every side and the inside were hit
+}
+
+// Near a vertex, closest_point_near() gives the closest point of its input
+// star while that lies inside the star, else the closest point of the whole
+// input: checked against CGAL's distances to the star's triangles and against
+// the AABB tree, for points all around the vertices of a jittered sphere.
+TEST(Projection, ClosestPointNearAVertexIsThatOfItsStarOrOfTheInput)
+{
+  namespace I = SMI::internal;
+  Mesh input;
+  SMI::make_jittered_sphere(3, 1.0, 0.4, 5, input);
+  const auto vpm = get(CGAL::vertex_point, input);
+  const I::Surface_distance surface(input, vpm, get(CGAL::face_index, input));
+  const double edge = mean_edge_length(input);
+  SMI::Portable_random random(3);
+  std::size_t from_star = 0, from_input = 0;
+  for(auto v : vertices(input))
+  {
+    std::vector<std::size_t> star;
+    double star_distance = HUGE_VAL;
+    const I::Vec3 centre = I::to_vec3(input.point(v));
+    for(int k = 0; k < 8; ++k)
+    {
+      const I::Vec3 offset(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      const I::Vec3 p = centre + offset * (0.4 * edge);
+      const Point pp(p.x, p.y, p.z);
+      star.clear();
+      star_distance = HUGE_VAL;
+      for(auto f : CGAL::faces_around_target(halfedge(v, input), input))
+      {
+        star.push_back(std::size_t(f));
+        std::vector<Point> c;
+        for(auto w : CGAL::vertices_around_face(halfedge(f, input), input)) c.push_back(input.point(w));
+        star_distance = std::min(star_distance, std::sqrt(CGAL::squared_distance(pp, Epick::Triangle_3(c[0], c[1], c[2]))));
+      }
+      const I::Vec3 local = surface.closest_point_near(p, centre, star), global = surface.closest_point(p);
+      const double d = I::length(local - p);
+      ASSERT_LT(surface.distance(local), 1e-15) << std::size_t(v) << " " << k; // on the input
+      ASSERT_GE(d, I::length(global - p) - 1e-15);                              // never closer than the closest
+      const bool star_point = std::abs(d - star_distance) <= 1e-12;
+      ASSERT_TRUE(star_point || std::abs(d - I::length(global - p)) <= 1e-12) << std::size_t(v) << " " << k;
+      from_star += star_point;
+      from_input += !star_point;
+    }
+  }
+  std::cout << "closest points near a vertex: " << from_star << " from its star, " << from_input
+            << " from the whole input" << std::endl;
+  EXPECT_GT(from_star, 8 * num_vertices(input) / 2); // most queries stay in their star
+}
+
 // A plane is its own tangent plane, jet and input surface: the options leave TD's result bit for bit.
 TEST(Projection, PlaneMeshesAreUnaffected)
 {

@@ -28,10 +28,11 @@ enum class Projection
   /// the candidate projected onto a jet (osculating polynomial) fitted to the
   /// input 2-ring of the vertex with `CGAL::Monge_via_jet_fitting`; needs Eigen
   JET,
-  /// the candidate moved to the closest point of the input mesh itself (its
-  /// faces, as they were before the call; those around the vertex first): the
-  /// vertices slide on the input facets, as BDS keeps them, and the shape of
-  /// the input is kept to rounding
+  /// the candidate moved onto the input mesh itself, as it was before the
+  /// call: to the closest point of the vertex's input faces while it lies
+  /// among them, else to the closest point of the whole input. The vertices
+  /// slide on the input facets, as BDS keeps them, and the shape of the input
+  /// is kept to rounding
   INPUT_SURFACE
 };
 

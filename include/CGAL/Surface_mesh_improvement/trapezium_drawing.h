@@ -62,8 +62,8 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
   else if(projection == Projection::INPUT_SURFACE)
   {
     auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
-    const Input_surface_projection_rule<Trapezium_rule, PolygonMesh, Vertex_index_map, decltype(fim)> rule(
-      Trapezium_rule(), pmesh, vpm, vim, fim, prepared, parallel);
+    const Input_surface_projection_rule<Trapezium_rule, Vertex_index_map> rule(Trapezium_rule(), pmesh, vpm, vim, fim,
+                                                                               prepared, parallel);
     report = run_smoother<ConcurrencyTag>(vertex_range, pmesh, rule, np, /*safety_by_default=*/true);
   }
 #ifdef CGAL_EIGEN3_ENABLED
@@ -255,13 +255,13 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *                       (`find_package(Eigen3 3.3 REQUIRED NO_MODULE)` and `include(CGAL_Eigen3_support)` in CMake);
  *                       without it, `Projection::JET` throws `std::invalid_argument`.
  *
- *                     - `Projection::INPUT_SURFACE`: `c` is moved to the closest point of the input mesh (its
- *                       faces as they were before the call, fan-triangulated, in a `CGAL::AABB_tree`), as BDS
- *                       keeps its vertices: the vertices slide on the input facets, so that the distance to the
- *                       input stays at rounding level. A closest point is looked for among the input faces
- *                       around the vertex first, where a point that moved within its star has it, and in the
- *                       tree of the whole input only when it lies on their outline (the tree is built at the
- *                       first such query); `benchmark/RESULTS.md` gives the cost. Use it when the
+ *                     - `Projection::INPUT_SURFACE`: `c` is moved onto the input mesh (its faces as they were
+ *                       before the call, fan-triangulated), as BDS keeps its vertices: to the closest point of
+ *                       the vertex's input star while that point lies inside the star (inside one of its
+ *                       faces, or on an edge through the vertex), else, once `c` has left the star, to the
+ *                       closest point of the whole input (a `CGAL::AABB_tree`, built at the first such query).
+ *                       The vertices slide on the input facets, so that the distance to the input stays at
+ *                       rounding level; `benchmark/RESULTS.md` gives the cost. Use it when the
  *                       input's facets are the shape to keep (a tessellated CAD model, a mesh before a
  *                       simulation); `JET` when the input approximates a smooth surface.
  *

@@ -436,23 +436,21 @@ private:
 // INPUT_SURFACE: the inner candidate moved to the closest point of the input
 // mesh (its faces, fan-triangulated, frozen before the first move), as BDS
 // keeps its vertices: the vertices then slide on the input facets and the
-// shape of the input is kept exactly, to rounding. The closest point is first
-// looked for among the input faces around the vertex (Surface_distance::
-// closest_point_near()), where a point that moved within its star has it, and
-// in the AABB tree of the whole input only when it lies on their outline: with
-// one descent of the tree per query, the passes took about 15 times as long as
-// plain TD's on the benchmark mesh. The engine asks project() for the other positions it tries
+// shape of the input is kept exactly, to rounding. The candidate goes to the
+// closest point of the vertex's input star while that lies inside the star,
+// else to the closest point of the whole input (Surface_distance::
+// closest_point_near()): with one descent of the AABB tree per query, the
+// passes took about 15 times as long as plain TD's on the benchmark mesh. The engine asks project() for the other positions it tries
 // too (see Has_projection). A vertex whose input 2-ring lies in one plane keeps
 // the candidate, which lies in that plane already (flat_neighbourhood_tolerance).
-template <class InnerRule, class PolygonMesh, class VertexIndexMap, class FaceIndexMap>
+template <class InnerRule, class VertexIndexMap>
 class Input_surface_projection_rule
 {
 public:
-  template <class VertexPointMap, class VertexList>
+  template <class PolygonMesh, class VertexPointMap, class FaceIndexMap, class VertexList>
   Input_surface_projection_rule(const InnerRule& inner, const PolygonMesh& pmesh, VertexPointMap vpm,
                                 VertexIndexMap vim, FaceIndexMap fim, const VertexList& vs, bool parallel)
-    : inner_(inner), pmesh_(pmesh), vim_(vim), fim_(fim),
-      surface_(std::make_shared<const Surface_distance>(pmesh, vpm, fim))
+    : inner_(inner), vim_(vim), surface_(std::make_shared<const Surface_distance>(pmesh, vpm, fim))
   {
     const std::size_t n = index_bound(vertices(pmesh), vim);
     kind_.assign(n, Projection_kind::NOT_PREPARED);
@@ -475,24 +473,21 @@ public:
     return true;
   }
 
+  // The star of `v` is read from the engine's working copy, which numbers the
+  // faces as the face index map does.
   template <class vertex_descriptor, class Compact>
-  void project(vertex_descriptor v, const Compact&, Vec3& p) const
+  void project(vertex_descriptor v, const Compact& mesh, Vec3& p) const
   {
     const std::size_t i = get(vim_, v);
     if(i >= kind_.size() || kind_[i] != Projection_kind::SURFACE) return;
-    boost::container::small_vector<std::size_t, 16> star;
-    for(auto f : CGAL::faces_around_target(halfedge(v, pmesh_), pmesh_))
-      if(f != boost::graph_traits<PolygonMesh>::null_face()) star.push_back(std::size_t(get(fim_, f)));
-    p = surface_->closest_point_near(p, input_position_[i], star);
+    p = surface_->closest_point_near(p, input_position_[i], mesh.star(mesh.slot_of(v)));
   }
 
   Projection_kind kind(std::size_t i) const { return kind_[i]; }
 
 private:
   InnerRule inner_;
-  const PolygonMesh& pmesh_; // its connectivity only: the positions are frozen in surface_
   VertexIndexMap vim_;
-  FaceIndexMap fim_;
   std::shared_ptr<const Surface_distance> surface_; // shared: the tree cannot be copied, the rule can
   std::vector<Projection_kind> kind_;               // by vertex index
   std::vector<Vec3> input_position_;                // by vertex index

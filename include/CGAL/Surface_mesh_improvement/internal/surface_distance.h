@@ -106,15 +106,16 @@ public:
 
   double distance(const Vec3& p) const { return length(closest_point(p) - p); }
 
-  // The closest point to `p` of the input around a vertex whose input position
-  // is `centre` and whose faces (by face index; needs the constructor with
-  // `fim`) are `star`: the closest point of the star's triangles when it lies
-  // inside them or on a side through `centre`, as for a point that moved
-  // within its star; otherwise (it lies on the star's outline, so a face
-  // beyond may be closer) the closest point of the whole surface. A handful
-  // of triangles instead of a descent of the tree for nearly every query; and
-  // a point inside its star stays on its own sheet of the surface even where
-  // another sheet (the far side of a thin part) is closer.
+  // The closest point to `p` of the input faces around a vertex (its input
+  // star: `star`, by face index, needs the constructor with `fim`; `centre`,
+  // the vertex's input position), as long as it lies inside the star: inside
+  // one of its triangles, or on a side or corner through `centre`. When it
+  // lies on the star's outline instead, `p` has left the star, and the
+  // closest point of the whole input is returned. So a point that moves
+  // within its star slides on the star's facets, even where another part of
+  // the input (a neighbouring face tilted towards it, the far side of a thin
+  // part) is closer; and a handful of triangles is read instead of a descent
+  // of the tree for nearly every query.
   template <class FaceIndexRange>
   Vec3 closest_point_near(const Vec3& p, const Vec3& centre, const FaceIndexRange& star) const
   {
