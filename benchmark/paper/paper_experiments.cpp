@@ -2421,6 +2421,12 @@ void run_quality(Context& ctx)
   const SMI::Acceptance relaxed = SMI::Acceptance::RELAXED;
   // `meshimprove smooth --method td` runs this one by default (--acceptance search).
   const std::string search_name = "TD relaxed + centroid fallback + line search (meshimprove's default)";
+  // Its named parameters, in front of `np`.
+  auto default_td = [&](const auto& np) {
+    return SMI::parameters::acceptance_rule(
+      relaxed, SMI::parameters::centroid_fallback(
+                 true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np))));
+  };
   std::vector<Method_column> methods = {
     {"Laplacian", true, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) { return SMI::laplacian_smoothing(m, np_of(p, h)); }},
     {"smart Laplacian", true, false,
@@ -2467,10 +2473,7 @@ void run_quality(Context& ctx)
                          true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(1u, np_of(p, h))))));
      }},
     {search_name, false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(
-         m, SMI::parameters::acceptance_rule(
-              relaxed, SMI::parameters::centroid_fallback(
-                         true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np_of(p, h))))));
+       return SMI::trapezium_drawing(m, default_td(np_of(p, h)));
      }},
     {"TD relaxed + input-surface projection", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(
@@ -2485,22 +2488,12 @@ void run_quality(Context& ctx)
      }},
     {"TD relaxed + centroid fallback + line search + input-surface projection", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(
-         m, SMI::parameters::acceptance_rule(
-              relaxed, SMI::parameters::centroid_fallback(
-                         true, SMI::parameters::step_halvings(
-                                 3u, SMI::parameters::step_extensions(
-                                       3u, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h)))))));
+       return SMI::trapezium_drawing(m, default_td(SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))));
      }},
 #ifdef CGAL_EIGEN3_ENABLED
     {"TD relaxed + centroid fallback + line search + jet projection", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(
-         m, SMI::parameters::acceptance_rule(
-              relaxed, SMI::parameters::centroid_fallback(
-                         true, SMI::parameters::step_halvings(
-                                 3u, SMI::parameters::step_extensions(
-                                       3u, SMI::parameters::projection(SMI::Projection::JET, np_of(p, h)))))));
+       return SMI::trapezium_drawing(m, default_td(SMI::parameters::projection(SMI::Projection::JET, np_of(p, h))));
      }},
 #endif
   };
