@@ -1723,6 +1723,40 @@ std::array<double, 10> cubic_errors(const Mesh& m, const SMI::Height_field& surf
   return out;
 }
 
+// Mean, over the interior vertices of a mesh of `surface`, of the tangential
+// distance of the vertex from the centroid of its neighbours, in units of its
+// mean edge length (tangent plane: that of the surface above the vertex). The
+// normalized sum of the vector areas of a vertex's faces is the vector area of
+// its ring polygon, whatever the position of the vertex inside it, so the
+// vertex normal measures the ring; on a curved surface it misses the normal at
+// the vertex by about the curvature times this offset.
+double mean_ring_offset(const Mesh& m, const SMI::Height_field& surface)
+{
+  double sum = 0;
+  std::size_t count = 0;
+  for(auto v : m.vertices())
+  {
+    if(m.is_border(v)) continue;
+    const V3 p = v3(m.point(v));
+    V3 centroid;
+    double edges = 0;
+    std::size_t degree = 0;
+    for(auto w : vertices_around_target(m.halfedge(v), m))
+    {
+      const V3 q = v3(m.point(w));
+      centroid = centroid + q;
+      edges += norm(q - p);
+      ++degree;
+    }
+    if(degree == 0 || edges == 0) continue;
+    const auto a = surface.normal(p.x, p.y);
+    const V3 n{a[0], a[1], a[2]}, d = p - (1.0 / double(degree)) * centroid;
+    sum += norm(d - dot(d, n) * n) / (edges / double(degree));
+    ++count;
+  }
+  return count ? sum / double(count) : 0.;
+}
+
 // The names of the rows of cubic_errors().
 const std::array<const char*, 10> cubic_error_names{{"max Gaussian curvature change", "mean Gaussian curvature change",
                                                      "max mean curvature change", "mean mean curvature change",
@@ -2079,7 +2113,10 @@ void run_projection(Context& ctx)
   for(SMI::Projection p : available_projections())
     columns.push_back({p == SMI::Projection::NONE ? std::string("TD") : "TD + " + projection_name(p),
                        [&, p](Mesh& m, double&) { return td_projected(m, passes, p, none); }});
-  const bool have_jet = columns.back().name == "TD + jet";
+  std::size_t jet = columns.size();
+  for(std::size_t c = first_td; c < columns.size(); ++c)
+    if(columns[c].name == "TD + jet") jet = c;
+  const bool have_jet = jet < columns.size();
   const bool have_openmesh = first_td == 4;
 
   std::vector<Timed_run> runs;
@@ -2144,6 +2181,11 @@ void run_projection(Context& ctx)
   for(const Timed_run& r : runs)
     row.push_back(std::to_string(SMI::quality_statistics(r.mesh, along(start_reference)).inverted_faces));
   t.rows.push_back(row);
+  std::vector<double> ring_offset{mean_ring_offset(start, surface)};
+  for(const Timed_run& r : runs) ring_offset.push_back(mean_ring_offset(r.mesh, surface));
+  row = {"interior vertices: mean tangential offset from the centroid of their neighbours (x their mean edge)"};
+  for(double o : ring_offset) row.push_back(fmt(o, 4));
+  t.rows.push_back(row);
   row = {"vertex moves (all passes) / projection fallbacks", "-"};
   for(std::size_t c = 0; c < columns.size(); ++c)
     row.push_back(c < first_td ? "-" : std::to_string(runs[c].report.number_of_moves()) + " / " +
@@ -2155,7 +2197,7 @@ void run_projection(Context& ctx)
   ctx.table(t);
 
   // Where TD + jet wins, and where it does not.
-  const std::size_t jet = columns.size() - 1, td = first_td;
+  const std::size_t td = first_td;
   std::vector<std::string> jet_wins, jet_loses;
   for(std::size_t r = 0; r < 10; ++r)
   {
@@ -2184,7 +2226,17 @@ void run_projection(Context& ctx)
            << fmt_g(errors[jet][8], 3) << "; the tangent plane alone gives " << fmt_g(errors[td + 1][9], 3) << " / "
            << fmt_g(errors[td + 1][8], 3) << ". The curvature rows measure the discrete curvatures of the mesh, which "
            << "depend on the shape of the triangles as much as on where the vertices are, so being on the surface does "
-           << "not make them small by itself. The call of TD + jet took " << fmt(runs[jet].seconds, 3) << " s against "
+           << "not make them small by itself. The normal rows measure the ring of a vertex rather than the vertex: the "
+           << "normalized sum of the vector areas of its faces is the vector area of its ring polygon wherever the vertex "
+           << "lies inside it, so it misses the surface normal at the vertex by about the curvature times the vertex's "
+           << "offset from the centroid of its neighbours (row \"mean tangential offset\"): "
+           << fmt(ring_offset[best_of_row[5] + 1], 4) << " edge for " << columns[best_of_row[5]].name
+           << " (best mean normal change, " << fmt_g(errors[best_of_row[5]][5], 3) << " deg), " << fmt(ring_offset[jet + 1], 4)
+           << " for TD + jet (" << fmt_g(errors[jet][5], 3) << " deg), " << fmt(ring_offset[td + 1], 4) << " for TD ("
+           << fmt_g(errors[td][5], 3) << " deg) and " << fmt(ring_offset[0], 4) << " initially (" << fmt_g(initial[5], 3)
+           << " deg). A smoother that moves each vertex towards the centroid of its neighbours wins these rows by "
+           << "construction; TD's targets make the faces isosceles, and on the stretched cells of this steep surface an "
+           << "isosceles star is not centred, whichever surface the candidate is projected onto. The call of TD + jet took " << fmt(runs[jet].seconds, 3) << " s against "
            << fmt(runs[td].seconds, 3) << " s for TD; building the jets alone (a call with `number_of_iterations(0)`) "
            << "takes " << fmt(build_seconds[SMI::Projection::JET], 3) << " s, against "
            << fmt(build_seconds[SMI::Projection::NONE], 4) << " s for the same call without projection.\n\n";
@@ -2524,6 +2576,21 @@ void run_quality(Context& ctx)
              {"input", "fixed vertices (%)", "refused visits, pass 1 / last (% of free)",
               "TD without the check: mean k gain / faces turned over", "lowest 1 % of faces after TD touching a fixed vertex (%)",
               "all faces touching a fixed vertex (%)", "lowest 1 % of faces after TD: mean k"}, {}};
+  // Shape at matched gain: each method run for 1 to 20 passes, its shape
+  // measures read where its gain first reaches 90 % of the best peer's (linear
+  // in the gain between two pass counts). A method whose moves change the shape
+  // less for the same gain is ahead whatever number of passes the user asks.
+  Table matched{"issue10_matched_gain",
+                "Issue 10: shape measures at 90 % of the best non-inverting peer's gain (1 to 20 passes, interpolated "
+                "between pass counts)",
+                {"input", "method", "passes to reach the gain", "mean distance (x 1e-3)", "volume change (%)",
+                 "mean normal change (deg)", "E_aver (x 1e-3)"}, {}};
+  std::ostringstream matched_reading;
+  std::vector<std::string> matched_full, matched_short; // inputs with / without a TD variant ahead on every measure
+  const std::vector<std::string> matched_td = {
+    "TD (paper: strict)", "TD relaxed + centroid fallback", "TD relaxed + centroid fallback + input-surface projection",
+    search_name, "TD relaxed + centroid fallback + line search + input-surface projection",
+    "TD relaxed + centroid fallback + line search + jet projection"};
   std::ostringstream reading;
   std::vector<std::string> target_lowers, target_inverts, search_needed, border_bound;
   for(Input& in : inputs)
@@ -2655,6 +2722,139 @@ void run_quality(Context& ctx)
       summary.rows.back().push_back(ahead[0] + "; " + ahead[1] + "; " + (in.cubic ? ahead[2] : std::string("-")));
     }
 
+    if(best_peer < methods.size() && reference_gain > 0)
+    {
+      const double target = 0.9 * reference_gain;
+      const bool closed = CGAL::is_closed(in.start);
+      // distance, volume, normal, E_aver: the four shape measures, smaller is better (volume: its magnitude)
+      struct Shape
+      {
+        double passes = 0, gain = 0;
+        std::array<double, 4> measure{{0, 0, 0, 0}};
+      };
+      struct Reached
+      {
+        std::size_t method;
+        Shape at;
+      };
+      std::vector<Reached> reached_by;
+      Shape start_shape;
+      if(in.cubic) start_shape.measure[3] = cubic_errors(in.start, surface)[9];
+      for(std::size_t i = 0; i < methods.size(); ++i)
+      {
+        if(!out[i].ran || methods[i].diagnostic ||
+           !(methods[i].peer || std::find(matched_td.begin(), matched_td.end(), methods[i].name) != matched_td.end()))
+          continue;
+        Shape previous = start_shape;
+        std::string missed;
+        double largest = 0;
+        for(unsigned passes : {1u, 2u, 3u, 5u, 8u, 12u, 20u})
+        {
+          Mesh m = in.start;
+          methods[i].run(m, passes, in.held);
+          const std::vector<double> k = face_k_along(m, reference);
+          std::size_t turned = 0;
+          for(auto f : m.faces()) turned += k0[f.idx()] > 0 && !(k[f.idx()] > 0);
+          if(turned != 0)
+          {
+            missed = "turns " + std::to_string(turned) + " sound faces over at " + std::to_string(passes) +
+                     " passes, before reaching the gain";
+            break;
+          }
+          const SMI::Shape_change c = SMI::shape_change(in.start, m);
+          Shape now;
+          now.passes = passes;
+          now.gain = SMI::quality_statistics(m, along(reference)).mean_quality - q0.mean_quality;
+          now.measure = {{c.relative_deviation.mean, c.volume_change_percent, c.vertex_normal_degrees.mean,
+                          in.cubic ? cubic_errors(m, surface)[9] : 0.}};
+          largest = std::max(largest, now.gain);
+          if(now.gain >= target)
+          {
+            const double t = now.gain > previous.gain ? (target - previous.gain) / (now.gain - previous.gain) : 1.;
+            Shape at;
+            at.passes = previous.passes + t * (now.passes - previous.passes);
+            at.gain = target;
+            for(std::size_t j = 0; j < 4; ++j) at.measure[j] = previous.measure[j] + t * (now.measure[j] - previous.measure[j]);
+            reached_by.push_back({i, at});
+            break;
+          }
+          previous = now;
+        }
+        if(reached_by.empty() || reached_by.back().method != i)
+          matched.rows.push_back({in.name, methods[i].name,
+                                  missed.empty() ? "not reached in 20 passes (largest gain " + fmt(largest, 4) + ")" : missed,
+                                  "-", "-", "-", "-"});
+      }
+      // The best of each measure among the methods that reach the gain. The
+      // volume of an open mesh means nothing; on the cubic surface the distance
+      // that counts is E_aver, to the surface the mesh samples, not that to the
+      // start's facets (which BDS keeps to zero while leaving the surface).
+      const std::array<bool, 4> measured{{!in.cubic, closed, true, in.cubic}};
+      const std::array<const char*, 4> measure_name{{"mean distance", "volume change", "mean normal change", "E_aver"}};
+      std::array<std::size_t, 4> best{{0, 0, 0, 0}}, best_peer_at{}, best_td_at{};
+      best_peer_at.fill(reached_by.size());
+      best_td_at.fill(reached_by.size());
+      auto size_of = [](std::size_t j, double v) { return j == 1 ? std::abs(v) : v; };
+      for(std::size_t r = 0; r < reached_by.size(); ++r)
+        for(std::size_t j = 0; j < 4; ++j)
+        {
+          const double v = size_of(j, reached_by[r].at.measure[j]);
+          if(v < size_of(j, reached_by[best[j]].at.measure[j])) best[j] = r;
+          std::size_t& b = methods[reached_by[r].method].peer ? best_peer_at[j] : best_td_at[j];
+          if(b == reached_by.size() || v < size_of(j, reached_by[b].at.measure[j])) b = r;
+        }
+      for(std::size_t r = 0; r < reached_by.size(); ++r)
+      {
+        const Shape& at = reached_by[r].at;
+        const int digits[4] = {4, 4, 3, 3};
+        const double scale[4] = {1e3, 1, 1, 1e3};
+        std::vector<std::string> row{in.name, methods[reached_by[r].method].name, fmt(at.passes, 1)};
+        for(std::size_t j = 0; j < 4; ++j)
+        {
+          const bool shown = measured[j] || (j == 0 && in.cubic);
+          const std::string v = shown ? fmt(scale[j] * at.measure[j], digits[j]) : std::string("-");
+          row.push_back(measured[j] && r == best[j] ? "**" + v + "**" : v);
+        }
+        matched.rows.push_back(row);
+      }
+      // Per measure: does a TD variant beat every peer at this gain? And is one
+      // TD variant ahead of (or level with) every peer on every measure at once?
+      auto ahead_of_peers = [&](std::size_t r, std::size_t j) {
+        const std::size_t p = best_peer_at[j];
+        return p == reached_by.size() ||
+               size_of(j, reached_by[r].at.measure[j]) <= size_of(j, reached_by[p].at.measure[j]) + 1e-12;
+      };
+      std::vector<std::string> ahead_everywhere;
+      for(std::size_t r = 0; r < reached_by.size(); ++r)
+      {
+        if(methods[reached_by[r].method].peer) continue;
+        bool all = true;
+        for(std::size_t j = 0; j < 4; ++j) all = all && (!measured[j] || ahead_of_peers(r, j));
+        if(all) ahead_everywhere.push_back(methods[reached_by[r].method].name);
+      }
+      (ahead_everywhere.empty() ? matched_short : matched_full).push_back(in.name);
+      matched_reading << " " << in.name << " (target gain " << fmt(target, 4) << "; TD variants ahead of every peer on "
+                      << "every measure: " << (ahead_everywhere.empty() ? std::string("none") : ahead_everywhere.front())
+                      << (ahead_everywhere.size() > 1 ? " and " + std::to_string(ahead_everywhere.size() - 1) + " more" : "")
+                      << "):";
+      for(std::size_t j = 0; j < 4; ++j)
+      {
+        if(!measured[j]) continue;
+        const std::size_t p = best_peer_at[j], d = best_td_at[j];
+        if(d == reached_by.size())
+        {
+          matched_reading << " " << measure_name[j] << ": no TD variant reaches the gain;";
+          continue;
+        }
+        const double vd = size_of(j, reached_by[d].at.measure[j]);
+        matched_reading << " " << measure_name[j] << " " << (ahead_of_peers(d, j) ? "TD ahead" : "a peer ahead")
+                        << " (" << methods[reached_by[d].method].name << " " << fmt_g(vd, 3);
+        if(p < reached_by.size())
+          matched_reading << ", " << methods[reached_by[p].method].name << " " << fmt_g(size_of(j, reached_by[p].at.measure[j]), 3);
+        matched_reading << ");";
+      }
+    }
+
     // Diagnostics of paper TD.
     if(paper_td < methods.size())
     {
@@ -2704,13 +2904,26 @@ void run_quality(Context& ctx)
                            fmt(low_mean / double(lowest), 3)});
     }
   }
-  ctx.table(summary);
-  ctx.table(diag);
   auto listed = [](const std::vector<std::string>& v) {
     std::string out;
     for(std::size_t i = 0; i < v.size(); ++i) out += (i ? "; " : "") + v[i];
     return out.empty() ? std::string("none") : out;
   };
+  ctx.table(summary);
+  ctx.table(diag);
+  ctx.table(matched);
+  ctx.md << "**Shape at matched gain.** Each method of the table above runs for 1, 2, 3, 5, 8, 12 and 20 passes on "
+         << "the same input; where its gain first reaches 90 % of the gain of the best peer that inverts nothing (with "
+         << "the passes of the tables above), its shape measures are read by linear interpolation between the two pass "
+         << "counts around it (between the start and pass 1 for the first). The pass count drops out: this compares what "
+         << "each method's moves cost in shape for the same improvement. A peer that turns a sound face over before it "
+         << "gets there is listed as such. The measures judged: mean distance to the start surface, the magnitude of the "
+         << "volume change (closed meshes only), mean normal change; on the cubic surface E_aver takes the place of the "
+         << "distance to the start's facets, since the surface the mesh samples is known there (the facet distance is "
+         << "shown, not judged). Per input, the TD variants ahead of or level with every peer on every judged measure, and "
+         << "per measure the best TD variant against the best peer:" << matched_reading.str()
+         << " **Inputs where some TD variant is ahead of every peer on every measure at the same gain:** "
+         << listed(matched_full) << "; **inputs where none is:** " << listed(matched_short) << ".\n\n";
   ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to meshimprove's default:"
          << reading.str() << " TD's targets alone (TD without the check) lower the mean k on: " << listed(target_lowers)
          << "; they turn sound faces over on: " << listed(target_inverts)
