@@ -420,7 +420,7 @@ int main(int argc, char** argv)
   // --- side by side
   struct Row { std::string name; double seconds; std::string load; unsigned runs; };
   std::vector<Row> rows;
-  double td_setup = -1, jet_setup = -1, td_jet = -1, surface_setup = -1, td_surface = -1, td_plain = -1;
+  double td_setup = -1, jet_setup = -1, td_jet = -1, surface_setup = -1, td_surface = -1;
   std::size_t jet_fallbacks = 0;
   double vertex_iterations = 0;
   std::size_t compared_vertices = 0;
@@ -467,7 +467,6 @@ int main(int argc, char** argv)
     run("TD, quality check, 1 thread", repeats, on_copy([&](Mesh& m) {
           td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
         }));
-    td_plain = rows.back().seconds;
     std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
     for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
       std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
@@ -609,7 +608,8 @@ int main(int argc, char** argv)
       table << "With `projection(Projection::INPUT_SURFACE)` the set-up is " << format("%.3f", surface_setup)
             << " s (the frozen triangles of the input and the flatness test of every 2-ring: about "
             << format("%.3f", surface_setup - td_setup) << " s more); the passes then take "
-            << format("%.3f", td_surface - surface_setup) << " s, against " << format("%.3f", td_plain - td_setup)
+            << format("%.3f", td_surface - surface_setup) << " s, against "
+            << format("%.3f", find("TD, quality check, 1 thread") - td_setup)
             << " s without projection (a closest point among the input faces around the vertex for every "
             << "tried position, in the AABB tree of the whole input for the few that fall on their outline).\n";
     table << "Peak resident memory of the process after the comparison: " << format("%.1f", peak_resident_mib())
