@@ -1,6 +1,6 @@
 // Issue 10: the variants of TD that let more good moves through (centroid
 // fallback for every refused vertex, line search along the TD direction, with
-// either acceptance rule) never turn a sound face over, leave the paper's
+// either acceptance rule, the candidate blended with the centroid) never turn a sound face over, leave the paper's
 // behaviour unchanged when off, and gain more mean quality than plain TD on a
 // plane mesh of contour lines (the paper's Section 5.1 situation).
 #include "test_support.h"
@@ -16,6 +16,8 @@
 
 #include <cmath>
 #include <functional>
+#include <iostream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -100,7 +102,46 @@ std::vector<std::pair<std::string, Variant>> variants()
        return SMI::trapezium_drawing(
          m, SMI::parameters::acceptance_rule(
               relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::step_extensions(3u, params::number_of_iterations(p)))));
+     }},
+    {"relaxed + centroid fallback + centroid blend 0.5", [=](Mesh& m, unsigned p) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::centroid_blend(0.5, params::number_of_iterations(p)))));
      }}};
+}
+
+// Mean, over the interior vertices, of the distance from a vertex to the
+// centroid of its edge neighbours, in the plane normal to its vertex normal,
+// in units of its mean edge length.
+double mean_ring_offset(const Mesh& m)
+{
+  double sum = 0;
+  std::size_t count = 0;
+  for(auto v : m.vertices())
+  {
+    if(m.is_border(v) || m.is_isolated(v)) continue;
+    Epick::Vector_3 normal(0, 0, 0), centroid(0, 0, 0);
+    for(auto f : CGAL::faces_around_target(m.halfedge(v), m))
+    {
+      std::vector<Point> c;
+      for(auto w : CGAL::vertices_around_face(m.halfedge(f), m)) c.push_back(m.point(w));
+      normal = normal + CGAL::cross_product(c[1] - c[0], c[2] - c[0]);
+    }
+    double edges = 0;
+    std::size_t degree = 0;
+    for(auto w : CGAL::vertices_around_target(m.halfedge(v), m))
+    {
+      centroid = centroid + (m.point(w) - CGAL::ORIGIN);
+      edges += std::sqrt(CGAL::squared_distance(m.point(w), m.point(v)));
+      ++degree;
+    }
+    normal = normal / std::sqrt(normal.squared_length());
+    Epick::Vector_3 d = (m.point(v) - CGAL::ORIGIN) - centroid / double(degree);
+    d = d - (d * normal) * normal;
+    sum += std::sqrt(d.squared_length()) / (edges / double(degree));
+    ++count;
+  }
+  return sum / double(count);
 }
 
 double mean_k(const Mesh& m) { return quality_along(m, reference_normals(m)).mean; }
@@ -141,7 +182,9 @@ TEST(QualityVariants, OffMeansThePapersRule)
   SMI::make_height_field_grid(24, SMI::cubic_surface_height, 0.45, 5, start);
   Mesh paper = start, off = start;
   SMI::trapezium_drawing(paper, params::number_of_iterations(4));
-  SMI::trapezium_drawing(off, SMI::parameters::centroid_fallback(false, SMI::parameters::step_extensions(0u, params::number_of_iterations(4))));
+  SMI::trapezium_drawing(
+    off, SMI::parameters::centroid_fallback(
+           false, SMI::parameters::step_extensions(0u, SMI::parameters::centroid_blend(0.0, params::number_of_iterations(4)))));
   EXPECT_EQ(positions(paper), positions(off));
   // and each variant, on, does something else
   for(const auto& v : variants())
@@ -197,5 +240,52 @@ TEST(QualityVariants, RelaxedVariantsUntangleAsTheStrictRuleDoes)
       v.second(m, 5);
       EXPECT_LE(quality_along(m, normals).inverted, left) << v.first << ", seed " << seed;
     }
+  }
+}
+
+// The blend moves TD's candidate towards the tangential centroid of the edge
+// neighbours: the rings come out more centred on their vertices than with TD's
+// targets alone (what keeps the vertex normals in place), no sound face turns over,
+// and the mean quality still rises.
+TEST(QualityVariants, CentroidBlendCentresTheRings)
+{
+  // A bowl: curved, but gentle enough for the check to let the rings centre
+  // (on the steep cubic grid the stretched cells limit every move).
+  Mesh start;
+  SMI::make_height_field_grid(32, [](double x, double y) { return 0.3 * (x * x + y * y); }, 0.4, 7, start);
+  const auto normals = reference_normals(start);
+  const auto relaxed_fallback = [](double blend) {
+    return SMI::parameters::acceptance_rule(
+      SMI::Acceptance::RELAXED,
+      SMI::parameters::centroid_fallback(true, SMI::parameters::centroid_blend(blend, params::number_of_iterations(5))));
+  };
+  Mesh td = start, blended = start, centroid = start;
+  SMI::trapezium_drawing(td, relaxed_fallback(0.0));
+  SMI::trapezium_drawing(blended, relaxed_fallback(0.5));
+  SMI::trapezium_drawing(centroid, relaxed_fallback(1.0));
+  const double offset_td = mean_ring_offset(td), offset_blended = mean_ring_offset(blended),
+               offset_centroid = mean_ring_offset(centroid);
+  std::cout << "mean ring offset: start " << mean_ring_offset(start) << ", TD " << offset_td << ", blend 0.5 "
+            << offset_blended << ", blend 1 " << offset_centroid << std::endl;
+  EXPECT_LT(offset_blended, 0.5 * offset_td); // measured: 0.036 without the blend, 0.009 with it
+  EXPECT_LT(offset_centroid, offset_blended);
+  for(const Mesh* m : {&blended, &centroid})
+  {
+    EXPECT_EQ(turned_over(start, *m, normals), 0u);
+    EXPECT_GT(quality_along(*m, normals).mean, quality_along(start, normals).mean);
+  }
+}
+
+TEST(QualityVariants, CentroidBlendOutsideTheUnitIntervalIsRefused)
+{
+  Mesh start;
+  SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.2, 7, start);
+  for(double blend : {-0.1, 1.5, std::nan("")})
+  {
+    Mesh m = start;
+    EXPECT_THROW(SMI::trapezium_drawing(m, SMI::parameters::centroid_blend(blend, params::number_of_iterations(2))),
+                 std::invalid_argument)
+      << blend;
+    EXPECT_EQ(positions(m), positions(start)) << "nothing moves before the parameters are checked";
   }
 }

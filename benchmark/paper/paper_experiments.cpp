@@ -2542,6 +2542,24 @@ void run_quality(Context& ctx)
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(m, default_td(SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))));
      }},
+    {"TD relaxed + centroid fallback + centroid blend 0.5", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::centroid_blend(0.5, np_of(p, h)))));
+     }},
+    {"TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::centroid_blend(
+                                 0.5, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))))));
+     }},
+    {"TD relaxed + centroid fallback + line search + centroid blend 0.5", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(m, default_td(SMI::parameters::centroid_blend(0.5, np_of(p, h))));
+     }},
 #ifdef CGAL_EIGEN3_ENABLED
     {"TD relaxed + centroid fallback + line search + jet projection", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
@@ -2590,7 +2608,9 @@ void run_quality(Context& ctx)
   const std::vector<std::string> matched_td = {
     "TD (paper: strict)", "TD relaxed + centroid fallback", "TD relaxed + centroid fallback + input-surface projection",
     search_name, "TD relaxed + centroid fallback + line search + input-surface projection",
-    "TD relaxed + centroid fallback + line search + jet projection"};
+    "TD relaxed + centroid fallback + line search + jet projection", "TD relaxed + centroid fallback + centroid blend 0.5",
+    "TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection",
+    "TD relaxed + centroid fallback + line search + centroid blend 0.5"};
   std::ostringstream reading;
   std::vector<std::string> target_lowers, target_inverts, search_needed, border_bound;
   for(Input& in : inputs)

@@ -185,6 +185,18 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamDefault{`false` (the paper's behaviour)}
  *     \cgalParamExtra{The fallback is judged like any candidate, so no face that was positive becomes non-positive.}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{centroid_blend}
+ *     \cgalParamDescription{(package parameter) a weight `w` in [0, 1]: the TD candidate of a surface vertex is moved
+ *                           to `(1 - w) TD + w C`, `C` the centroid of the vertex's edge neighbours moved into the
+ *                           tangent plane of its star, before the projection (if any) and the quality check. TD's
+ *                           targets make the faces isosceles; the centroid keeps the ring centred on the vertex, which
+ *                           keeps the vertex normals close to those of the input for the same quality gain
+ *                           (`benchmark/paper/RESULTS.md`, issue 10). Vertices on a curve keep TD's chord rule.}
+ *     \cgalParamType{double}
+ *     \cgalParamDefault{`0` (the paper's TD)}
+ *     \cgalParamExtra{The blended candidate is judged like any candidate. Throws `std::invalid_argument` when `w`
+ *                     is outside [0, 1].}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{maximum_deviation}
  *     \cgalParamDescription{(package parameters `maximum_deviation`, `maximum_relative_deviation`) a bound on the
  *                           distance of every vertex to the input surface, absolute or relative to the bounding-box

@@ -62,6 +62,9 @@ struct Engine_settings
   // same direction are tried, and each is kept while it passes the check and
   // raises the mean quality of the star further.
   unsigned int step_extensions = 0;
+  // The rule's candidate moved this fraction of the way to the tangential
+  // centroid of the edge neighbours before it is checked: 0 is the rule alone.
+  double centroid_blend = 0;
 };
 
 // The smallest quality RELAXED acceptance may bring a star down to.
@@ -443,6 +446,29 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return strict || new_sum > old_sum;
   };
 
+  // The centroid of the edge neighbours of the vertex of `slot`, moved into the
+  // plane through `p` (the vertex's position) normal to the star's mean
+  // reference normal (its mean face normal without the quality check), so that
+  // it does not pull the vertex off the surface; false when the vertex has no
+  // edge neighbour.
+  auto tangential_centroid = [&](std::uint32_t slot, const Vec3& p, Vec3& target) {
+    const Index_span ring = cm.ring(slot);
+    Vec3 centroid, normal;
+    std::size_t count = 0;
+    for(std::size_t k = 0; k < ring.size(); ++k)
+      if(cm.joined_by_edge(slot, k))
+      {
+        centroid += cm.point(ring[k]);
+        ++count;
+      }
+    if(count == 0) return false;
+    for(std::uint32_t f : cm.star(slot)) normal += reference.empty() ? normalized(cm.vector_area_of(f)) : reference[f];
+    normal = normalized(normal);
+    const Vec3 move = centroid * (1.0 / double(count)) - p;
+    target = p + move - normal * dot(move, normal);
+    return true;
+  };
+
   // Visits one free vertex; returns +1 when it moved, -1 when it was refused, 0 otherwise.
   // `halved` and `bounded` count moves kept at a shortened step and candidates refused by the bounds.
   auto decide = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
@@ -450,6 +476,16 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     const std::uint32_t self = cm.free_index(slot);
     Move_decision decision;
     decision.old_position = cm.point(self);
+    // A rule with a surface of its own gets the other positions tried at a
+    // surface vertex put there too (see Has_projection); a curve vertex keeps to its chord.
+    auto onto_rule_surface = [&](Vec3& p) {
+      if constexpr(Has_projection<PositionRule, vertex_descriptor, Compact>::value)
+      {
+        if(!cm.on_curve(slot)) rule.project(v, cm, p);
+      }
+      else
+        (void)p;
+    };
     if(cm.on_curve(slot))
     {
       // TD in one dimension: parallel to the chord of the two curve neighbours,
@@ -462,6 +498,18 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     }
     else if(!rule(v, cm, decision.candidate))
       return 0;
+    else if(settings.centroid_blend > 0)
+    {
+      // Issue 10: part of the way towards the centroid. The rule's targets make
+      // the faces regular; the centroid keeps the ring centred on the vertex,
+      // which is what keeps the vertex normals (the ring's vector area) in place.
+      Vec3 centroid;
+      if(tangential_centroid(slot, decision.old_position, centroid))
+      {
+        decision.candidate = decision.candidate * (1 - settings.centroid_blend) + centroid * settings.centroid_blend;
+        onto_rule_surface(decision.candidate);
+      }
+    }
     if(!is_finite(decision.candidate) || decision.candidate == decision.old_position) return 0;
 
     const Index_span star = cm.star(slot);
@@ -486,16 +534,6 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       patch = new(patch_on_stack) Vec3(decision.old_position);
       for(std::size_t k = 0; k < ring.size(); ++k) new(patch + k + 1) Vec3(cm.point(ring[k]));
     }
-    // A rule with a surface of its own gets the other positions tried at a
-    // surface vertex put there too (see Has_projection); a curve vertex keeps to its chord.
-    auto onto_rule_surface = [&](Vec3& p) {
-      if constexpr(Has_projection<PositionRule, vertex_descriptor, Compact>::value)
-      {
-        if(!cm.on_curve(slot)) rule.project(v, cm, p);
-      }
-      else
-        (void)p;
-    };
     // Tries `target` and, with step control, points halfway there, a quarter...
     auto try_towards = [&](const Vec3& target) {
       const Vec3 step = target - decision.old_position;
@@ -571,22 +609,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     {
       // Untangling: the star holds an inverted or degenerate face and the rule's
       // candidate did not help it; the centroid of the edge neighbours often
-      // does. With `centroid_fallback` (issue 10) every refused vertex tries it. Only its tangential part is taken (the plane of the mean reference
-      // normal of the star), so that untangling does not pull the vertex off the surface.
-      Vec3 centroid, normal;
-      std::size_t count = 0;
-      for(std::size_t k = 0; k < ring.size(); ++k)
-        if(cm.joined_by_edge(slot, k))
-        {
-          centroid += cm.point(ring[k]);
-          ++count;
-        }
-      for(std::uint32_t f : star) normal += reference[f];
-      normal = normalized(normal);
-      if(count > 0)
+      // does. With `centroid_fallback` (issue 10) every refused vertex tries it.
+      Vec3 target;
+      if(tangential_centroid(slot, decision.old_position, target))
       {
-        const Vec3 move = centroid * (1.0 / double(count)) - decision.old_position;
-        Vec3 target = decision.old_position + move - normal * dot(move, normal);
         onto_rule_surface(target);
         if(try_towards(target)) extend();
       }
