@@ -88,6 +88,10 @@ constexpr std::uint64_t max_thread_count = 4096;
 // chosen with benchmark/paper/paper_experiments --only quality (RESULTS.md, issue 10).
 constexpr unsigned int search_step_halvings = 3;
 constexpr unsigned int search_step_extensions = 3;
+// `--acceptance blend` (issue 10), the default of --method td with --project input:
+// the weight of the tangential centroid in the candidate (see RESULTS.md, issue 10,
+// shape measures at matched gain).
+constexpr double default_centroid_blend = 0.5;
 
 #ifdef CGAL_LINKED_WITH_TBB
 constexpr bool has_threads = true;
@@ -143,8 +147,8 @@ void print_main_help(std::ostream& os)
         "  meshimprove smooth [--method M] [--iterations N] [--threads N] [--quiet] [--in-place]\n"
         "                     [--acceptance A] [--step-halvings N] [--max-deviation R]\n"
         "                     [--max-normal-change D] [--min-gain Q] [--slide-border]\n"
-        "                     [--sharp-angle D [--max-crease-change D]] [--project none|tangent|jet|input]\n"
-        "                     [--report FILE] [--png FILE.png] IN OUT\n"
+        "                     [--sharp-angle D [--max-crease-change D]] [--centroid-blend W]\n"
+        "                     [--project none|tangent|jet|input] [--report FILE] [--png FILE.png] IN OUT\n"
         "  meshimprove quality IN [--json]\n"
         "  meshimprove compare ORIGINAL RESULT [--json]\n"
         "  meshimprove generate cubic|sphere|plane [--size N] [--jitter J] [--seed S] [--quiet] OUT\n"
@@ -212,13 +216,14 @@ void print_smooth_help(std::ostream& os)
         "                   face coloured by its signed quality along the reference\n"
         "                   normals of IN (the summary's columns), with the colour scale\n"
         "  --project P      (--method td only) where TD's candidate position goes before\n"
-        "                   the quality check: none (the paper's TD, the default), tangent\n"
-        "                   (the move projected onto the tangent plane of IN at the\n"
-        "                   vertex), jet (onto a degree-3 polynomial surface fitted to\n"
-        "                   the 2-ring of the vertex in IN, CGAL's Monge_via_jet_fitting),\n"
-        "                   so that the vertices stay on the smooth surface IN samples,\n"
-        "                   or input (to the closest point of IN's faces: the vertices\n"
-        "                   slide on IN, whose shape is kept to rounding). The summary\n"
+        "                   the quality check: input (the default: to the closest point\n"
+        "                   of IN's faces, so that the vertices slide on IN, whose shape\n"
+        "                   is kept to rounding), none (the paper's TD), tangent (the\n"
+        "                   move projected onto the tangent plane of IN at the vertex)\n"
+        "                   or jet (onto a degree-3 polynomial surface fitted to the\n"
+        "                   2-ring of the vertex in IN, CGAL's Monge_via_jet_fitting, so\n"
+        "                   that the vertices stay on the smooth surface IN samples;\n"
+        "                   better than input for a sampled smooth surface). The summary\n"
         "                   and the report count the vertices that fell back (jet: to\n"
         "                   degree 2, or to plain TD; tangent: to plain TD)\n"
         "  -h, --help       show this help\n"
@@ -228,11 +233,16 @@ void print_smooth_help(std::ostream& os)
     {"--acceptance A",
      "when the quality check keeps a move: strict (the paper's rule, the default of every method but td: the smallest "
      "quality of the faces around the vertex strictly rises), relaxed (that smallest quality may fall, but not below "
-     "min(its old value, 0.1), and the mean quality of those faces strictly rises: more moves are kept) or search "
-     "(the default of td: relaxed, and a vertex whose candidate is refused tries the tangential centroid of its "
-     "neighbours, and a kept step is halved up to 3 times when refused and doubled up to 3 times while the mean "
-     "quality of its faces rises; --step-halvings overrides the 3 halvings). With each, no face that was not "
-     "inverted becomes inverted"},
+     "min(its old value, 0.1), and the mean quality of those faces strictly rises: more moves are kept), blend "
+     "(the default of td: relaxed, a vertex whose candidate is refused tries the tangential centroid of its "
+     "neighbours, and every candidate is moved halfway to that centroid first, see --centroid-blend) or search "
+     "(relaxed with that fallback, no blend, and a kept step is halved up to 3 times when refused and doubled up to "
+     "3 times while the mean quality of its faces rises; --step-halvings overrides the 3 halvings). With each, no "
+     "face that was not inverted becomes inverted"},
+    {"--centroid-blend W", "move each candidate the fraction W of the way to the centroid of the vertex's edge "
+                           "neighbours (in the tangent plane of its faces) before the quality check; W in [0, 1], "
+                           "0.5 with --acceptance blend, else 0. It keeps the vertex normals closer to those of IN for "
+                           "the same quality gain"},
     {"--step-halvings N", "when a move is refused, try 1/2, 1/4, ... of it, up to N times, and keep the first that "
                           "passes; N in 0..64, default 0 (no step control)"},
     {"--max-deviation R", "never move a vertex farther than R times the bounding-box diagonal of IN (of its vertices "
@@ -874,6 +884,7 @@ int run_smooth(const std::vector<std::string>& args)
                              {"--sharp-angle", true},
                              {"--max-crease-change", true},
                              {"--project", true},
+                             {"--centroid-blend", true},
                              {"--report", true},
                              {"--png", true}},
                             command);
@@ -893,15 +904,23 @@ int run_smooth(const std::vector<std::string>& args)
       : default_thread_count();
   const bool quiet = arguments.has("--quiet");
 
-  // `search` (issue 10), the default of --method td: the relaxed rule, the
-  // centroid fallback for every refused vertex and a line search along the
-  // method's direction; `strict` is the paper's rule alone. The other methods
-  // keep `strict` as their default.
-  const std::string acceptance = arguments.value("--acceptance").value_or(method_name == "td" ? "search" : "strict");
+  // `blend` (issue 10), the default of --method td (with --project input):
+  // the relaxed rule, the centroid fallback for every refused vertex and the
+  // candidate moved halfway to the tangential centroid; `search` has the line
+  // search instead of the blend; `strict` is the paper's rule alone. The other
+  // methods keep `strict` as their default.
+  const bool td = method_name == "td";
+  const std::string acceptance = arguments.value("--acceptance").value_or(td ? "blend" : "strict");
   if(acceptance == "strict")
     options.acceptance = SMI::Acceptance::STRICT;
   else if(acceptance == "relaxed")
     options.acceptance = SMI::Acceptance::RELAXED;
+  else if(acceptance == "blend")
+  {
+    options.acceptance = SMI::Acceptance::RELAXED;
+    options.centroid_fallback = true;
+    options.centroid_blend = default_centroid_blend;
+  }
   else if(acceptance == "search")
   {
     options.acceptance = SMI::Acceptance::RELAXED;
@@ -910,7 +929,9 @@ int run_smooth(const std::vector<std::string>& args)
     options.step_extensions = search_step_extensions;
   }
   else
-    throw usage_error(command, "option '--acceptance' needs strict, relaxed or search, got '" + acceptance + "'");
+    throw usage_error(command, "option '--acceptance' needs strict, relaxed, blend or search, got '" + acceptance + "'");
+  if(const auto w = arguments.value("--centroid-blend"))
+    options.centroid_blend = parse_real(*w, "--centroid-blend", 0, 1, command);
   if(const auto n = arguments.value("--step-halvings"))
     options.step_halvings = static_cast<unsigned int>(parse_integer(*n, "--step-halvings", 0, 64, command));
   const std::optional<double> max_deviation =
@@ -938,6 +959,8 @@ int run_smooth(const std::vector<std::string>& args)
       throw usage_error(command, "option '--max-crease-change' bounds the creases of --sharp-angle: give both");
   }
   const bool bounded = max_deviation || arguments.has("--max-normal-change");
+  // td's default: its vertices slide on IN's faces, so the shape of IN is kept.
+  if(td) options.projection = SMI::Projection::INPUT_SURFACE;
   if(const auto p = arguments.value("--project"))
   {
     if(*p == "none")
@@ -1045,7 +1068,8 @@ int run_smooth(const std::vector<std::string>& args)
   if(report_path)
   {
     const Comparison comparison = compared(*input_soup, in, soup, out);
-    Smooth_run run{in, out, method->name, options, arguments.has("--project"), report};
+    Smooth_run run{in, out, method->name, options,
+                   arguments.has("--project") || options.projection != SMI::Projection::NONE, report};
     write_text_atomically(has_extension(*report_path, ".json") ? smooth_report_json(run, comparison)
                                                                 : smooth_report_text(run, comparison),
                           *report_path);
@@ -1076,7 +1100,9 @@ int run_smooth(const std::vector<std::string>& args)
                        (acceptance == "search" ? " (relaxed, centroid fallback, " + std::to_string(options.step_halvings) +
                                                    " step halvings, " + std::to_string(options.step_extensions) +
                                                    " step extensions)"
-                                               : std::string()));
+                                               : acceptance == "blend" ? " (relaxed, centroid fallback, centroid blend)"
+                                                                       : std::string()));
+  if(arguments.has("--centroid-blend")) settings.push_back("centroid blend " + number_text(options.centroid_blend));
   if(arguments.has("--step-halvings")) settings.push_back("step halvings " + std::to_string(options.step_halvings));
   if(max_deviation)
     settings.push_back("max deviation " + number_text(*max_deviation) + " of the diagonal (" +
@@ -1128,10 +1154,10 @@ int run_smooth(const std::vector<std::string>& args)
     }
   }
   if(options.step_halvings > 0) os << "  moves kept after step halving: " << report.moves_after_step_halving << "\n";
-  if(method->quality_check && acceptance == "search" && !arguments.has("--acceptance"))
-    os << "  acceptance search (td's default: relaxed rule, centroid fallback, line search; --acceptance strict "
-          "gives the paper's rule)\n";
-  if(arguments.has("--project"))
+  if(td && !arguments.has("--acceptance") && !arguments.has("--project"))
+    os << "  acceptance blend, projection input (td's default: relaxed rule, centroid fallback, candidates halfway to\n"
+          "  the centroid, vertices kept on IN's faces; --acceptance strict --project none gives the paper's TD)\n";
+  if(arguments.has("--project") || options.projection != SMI::Projection::NONE)
     os << "  projection " << projection_name(options.projection) << ": " << report.number_of_projection_fallbacks
        << " of " << report.number_of_free_vertices << " free vertices fell back (" << projection_fallback_meaning(options.projection)
        << ")\n";

@@ -41,6 +41,7 @@ struct Smoothing_options
   unsigned int step_halvings = 0;                    // --step-halvings
   bool centroid_fallback = false;                    // --acceptance search (issue 10)
   unsigned int step_extensions = 0;                  // --acceptance search: the line search's longer steps
+  double centroid_blend = 0;                         // --acceptance blend, --centroid-blend (issue 10)
   double maximum_relative_deviation = HUGE_VAL;      // --max-deviation, relative to the bounding-box diagonal
   // --max-deviation again, made absolute with the diagonal of the vertices on a
   // face (the box `compare` divides by); HUGE_VAL unless the input has isolated
@@ -82,6 +83,8 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
     o.acceptance,
     P::centroid_fallback(
       o.centroid_fallback,
+    P::centroid_blend(
+      o.centroid_blend,
     P::step_extensions(
       o.step_extensions,
     P::step_halvings(
@@ -96,7 +99,7 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
               o.minimum_quality_gain,
               P::slide_border(
                 o.slide_border,
-                P::maximum_crease_change(o.maximum_crease_change, P::projection(o.projection, cgal_parameters)))))))))));
+                P::maximum_crease_change(o.maximum_crease_change, P::projection(o.projection, cgal_parameters))))))))))));
   return smoother(mesh, np);
 }
 

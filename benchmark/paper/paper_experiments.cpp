@@ -2471,8 +2471,11 @@ void run_quality(Context& ctx)
     return CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(held)).number_of_iterations(passes);
   };
   const SMI::Acceptance relaxed = SMI::Acceptance::RELAXED;
-  // `meshimprove smooth --method td` runs this one by default (--acceptance search).
-  const std::string search_name = "TD relaxed + centroid fallback + line search (meshimprove's default)";
+  // `meshimprove smooth --acceptance search`: the line search.
+  const std::string search_name = "TD relaxed + centroid fallback + line search (--acceptance search)";
+  // `meshimprove smooth --method td` runs this one by default (--acceptance blend --project input).
+  const std::string default_name =
+    "TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection (meshimprove's default)";
   // Its named parameters, in front of `np`.
   auto default_td = [&](const auto& np) {
     return SMI::parameters::acceptance_rule(
@@ -2548,7 +2551,7 @@ void run_quality(Context& ctx)
          m, SMI::parameters::acceptance_rule(
               relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::centroid_blend(0.5, np_of(p, h)))));
      }},
-    {"TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection", false, false,
+    {default_name, false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(
          m, SMI::parameters::acceptance_rule(
@@ -2576,7 +2579,9 @@ void run_quality(Context& ctx)
          << "(*line search*: a refused step is halved up to 3 times, a kept step is doubled up to 3 times while the "
          << "check passes and the star's mean quality rises); `centroid_fallback(true)` (a vertex whose TD candidate "
          << "is refused tries the tangential centroid of its edge neighbours through the same check, as the "
-         << "untangling step does for a star holding an inverted face). *TD without the check* is a diagnostic: "
+         << "untangling step does for a star holding an inverted face); `centroid_blend(0.5)` (TD's candidate moved "
+         << "halfway to that centroid before the check); `projection(Projection::INPUT_SURFACE)` (the candidate put "
+         << "on the closest point of the start's faces). *TD without the check* is a diagnostic: "
          << "TD's targets taken as they are. k is `quality_statistics` along the start mesh's reference normals; "
          << "*turned over* counts the faces with k > 0 in the start and k <= 0 in the result (a sound face "
          << "inverted): a peer with none *inverts nothing*. *Gain* is the rise of the mean k; *share of the best* "
@@ -2609,8 +2614,7 @@ void run_quality(Context& ctx)
     "TD (paper: strict)", "TD relaxed + centroid fallback", "TD relaxed + centroid fallback + input-surface projection",
     search_name, "TD relaxed + centroid fallback + line search + input-surface projection",
     "TD relaxed + centroid fallback + line search + jet projection", "TD relaxed + centroid fallback + centroid blend 0.5",
-    "TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection",
-    "TD relaxed + centroid fallback + line search + centroid blend 0.5"};
+    default_name, "TD relaxed + centroid fallback + line search + centroid blend 0.5"};
   std::ostringstream reading;
   std::vector<std::string> target_lowers, target_inverts, search_needed, border_bound;
   for(Input& in : inputs)
@@ -2695,8 +2699,13 @@ void run_quality(Context& ctx)
       reading << " " << in.name << ":";
       const char* steps[] = {"TD without the check (diagnostic)", "TD (paper: strict)", "TD relaxed", "TD relaxed + centroid fallback"};
       for(std::size_t i = 0; i < methods.size(); ++i)
-        if(out[i].ran && (methods[i].name == search_name || std::find(std::begin(steps), std::end(steps), methods[i].name) != std::end(steps)))
-          reading << " " << (methods[i].name == search_name ? std::string("default") : methods[i].name) << " "
+        if(out[i].ran && (methods[i].name == search_name || methods[i].name == default_name ||
+                          std::find(std::begin(steps), std::end(steps), methods[i].name) != std::end(steps)))
+          reading << " "
+                  << (methods[i].name == search_name    ? std::string("line search")
+                      : methods[i].name == default_name ? std::string("default")
+                                                        : methods[i].name)
+                  << " "
                   << (out[i].gain >= 0 ? "+" : "") << fmt(out[i].gain, 4) << ",";
       reading << " best peer that inverts nothing " << (best_peer < methods.size() ? methods[best_peer].name + " +" + fmt(reference_gain, 4) : "-") << ";";
       for(std::size_t i = 0; i < methods.size(); ++i)
@@ -2726,7 +2735,7 @@ void run_quality(Context& ctx)
     {
       std::size_t search = methods.size();
       for(std::size_t i = 0; i < methods.size(); ++i)
-        if(methods[i].name == search_name && out[i].ran) search = i;
+        if(methods[i].name == default_name && out[i].ran) search = i;
       summary.rows.back().push_back(gain_and_share(search));
       // Which peers that invert nothing are closer to the start surface, turn the normals less, or (cubic) stay closer to the analytic surface.
       std::string ahead[3];
@@ -2944,7 +2953,8 @@ void run_quality(Context& ctx)
          << "per measure the best TD variant against the best peer:" << matched_reading.str()
          << " **Inputs where some TD variant is ahead of every peer on every measure at the same gain:** "
          << listed(matched_full) << "; **inputs where none is:** " << listed(matched_short) << ".\n\n";
-  ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to meshimprove's default:"
+  ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to the line search and to "
+         << "meshimprove's default:"
          << reading.str() << " TD's targets alone (TD without the check) lower the mean k on: " << listed(target_lowers)
          << "; they turn sound faces over on: " << listed(target_inverts)
          << ". Where paper TD falls short, TD's target is the first limit (it equalises the pair of neighbours at the "
@@ -2953,7 +2963,7 @@ void run_quality(Context& ctx)
          << "in the diagnostics). The relaxed rule lets through the moves that raise the mean without bringing the worst face "
          << "below min(old, 0.1); the centroid fallback gives a refused vertex a second target through the same check; the "
          << "line search lengthens the kept steps while the star's mean keeps rising. Inputs where TD relaxed + centroid "
-         << "fallback stays below 90 % and the line search (meshimprove's default) reaches it: " << listed(search_needed)
+         << "fallback stays below 90 % and the line search (--acceptance search) reaches it: " << listed(search_needed)
          << "; the line search costs distance to the start surface and normal change (columns above). Inputs where most "
          << "(over half) of the lowest 1 % of faces after paper TD touch a fixed vertex, so that the fixed border (or the held "
          << "vertices) bounds the worst faces: " << listed(border_bound) << ". No variant turns a sound face over on any "

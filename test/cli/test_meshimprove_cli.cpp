@@ -984,7 +984,8 @@ std::string plane_with_jittered_border_off(int n)
   return grid_off(n, points);
 }
 
-const char* const move_controls[] = {"--acceptance relaxed", "--acceptance strict", "--acceptance search", "--step-halvings 3",
+const char* const move_controls[] = {"--acceptance relaxed", "--acceptance strict", "--acceptance search",
+                                     "--acceptance blend",   "--centroid-blend 0.3", "--step-halvings 3",
                                      "--step-halvings 0",    "--max-deviation 0.01", "--max-normal-change 5",
                                      "--min-gain 0.001",     "--slide-border",       "--sharp-angle 45"};
 
@@ -1042,7 +1043,8 @@ TEST_F(Cli, SummaryMeasuresBothColumnsAlongTheInputsReferenceNormals)
 TEST_F(Cli, MaxDeviationBoundsTheRelativeDeviation)
 {
   ok("generate cubic " + q(file("grid.off")));
-  ok("smooth --quiet --iterations 5 " + q(file("grid.off")) + " " + q(file("free.off")));
+  // Without td's default projection onto IN, which keeps the deviation at rounding anyway.
+  ok("smooth --quiet --iterations 5 --project none " + q(file("grid.off")) + " " + q(file("free.off")));
   const double unbounded =
     parse_compare_json(ok("compare --json " + q(file("grid.off")) + " " + q(file("free.off")))).change.at("relative_deviation").max;
   // 0.001, and a bound below what TD reaches unbounded, so that it has to act.
@@ -1051,7 +1053,7 @@ TEST_F(Cli, MaxDeviationBoundsTheRelativeDeviation)
     SCOPED_TRACE(bound);
     char value[32];
     std::snprintf(value, sizeof(value), "%g", bound);
-    const std::string summary = ok("smooth --iterations 5 --max-deviation " + std::string(value) + " " +
+    const std::string summary = ok("smooth --iterations 5 --project none --max-deviation " + std::string(value) + " " +
                                    q(file("grid.off")) + " " + q(file("bounded.off")));
     const Comparison c = parse_compare_json(ok("compare --json " + q(file("grid.off")) + " " + q(file("bounded.off"))));
     EXPECT_LE(c.change.at("relative_deviation").max, bound + 1e-12);
@@ -1223,15 +1225,27 @@ TEST_F(Cli, RelaxedAcceptanceGainsAtLeastAsMuchAsStrict)
     ok("smooth --iterations 5 --acceptance strict " + q(file("grid.off")) + " " + q(file("strict.off")));
   const std::string relaxed =
     ok("smooth --iterations 5 --acceptance relaxed " + q(file("grid.off")) + " " + q(file("relaxed.off")));
-  // search is td's default (issue 10), strict another result.
+  // blend with the input-surface projection is td's default (issue 10); search and strict are other results.
   const std::string search =
     ok("smooth --iterations 5 --acceptance search " + q(file("grid.off")) + " " + q(file("search.off")));
-  ok("smooth --quiet --iterations 5 " + q(file("grid.off")) + " " + q(file("default.off")));
-  EXPECT_TRUE(read_file(file("default.off")) == read_file(file("search.off")));
+  const std::string blend = ok("smooth --iterations 5 --acceptance blend --project input " + q(file("grid.off")) + " " +
+                               q(file("blend.off")));
+  const std::string by_default = ok("smooth --iterations 5 " + q(file("grid.off")) + " " + q(file("default.off")));
+  EXPECT_TRUE(read_file(file("default.off")) == read_file(file("blend.off")));
+  EXPECT_FALSE(read_file(file("default.off")) == read_file(file("search.off")));
   EXPECT_FALSE(read_file(file("default.off")) == read_file(file("strict.off")));
+  EXPECT_NE(by_default.find("acceptance blend, projection input (td's default"), std::string::npos) << by_default;
+  EXPECT_NE(blend.find("acceptance blend (relaxed, centroid fallback, centroid blend)"), std::string::npos) << blend;
+  // --centroid-blend 0.5 is what blend adds to relaxed + the centroid fallback; 0 takes it away.
+  ok("smooth --quiet --iterations 5 --acceptance blend --centroid-blend 0 --project input " + q(file("grid.off")) + " " +
+     q(file("blend0.off")));
+  EXPECT_FALSE(read_file(file("blend0.off")) == read_file(file("blend.off")));
   EXPECT_NE(search.find("acceptance search (relaxed, centroid fallback"), std::string::npos) << search;
-  EXPECT_LE(summary_number(search, "inverted faces", true), summary_number(search, "inverted faces", false)) << search;
-  EXPECT_GT(summary_number(search, "mean", true), summary_number(strict, "mean", true)) << strict << search;
+  for(const std::string* s : {&search, &blend})
+  {
+    EXPECT_LE(summary_number(*s, "inverted faces", true), summary_number(*s, "inverted faces", false)) << *s;
+    EXPECT_GT(summary_number(*s, "mean", true), summary_number(strict, "mean", true)) << strict << *s;
+  }
   // strict stays every other method's default.
   ok("smooth --quiet --iterations 5 --method smart-laplacian " + q(file("grid.off")) + " " + q(file("sl_default.off")));
   ok("smooth --quiet --iterations 5 --method smart-laplacian --acceptance strict " + q(file("grid.off")) + " " +
@@ -1373,7 +1387,8 @@ TEST_F(Cli, ErrorMessagesSayWhatIsWrong)
   write_file(file("good.off"), good_triangles);
   const std::string io = " " + q(file("good.off")) + " " + q(file("out.off"));
   for(const auto& [args, words] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-        {"--acceptance lax", {"'--acceptance'", "strict, relaxed or search", "'lax'"}},
+        {"--acceptance lax", {"'--acceptance'", "strict, relaxed, blend or search", "'lax'"}},
+        {"--centroid-blend 1.5", {"'--centroid-blend'", "[0, 1]", "'1.5'"}},
         {"--step-halvings 65", {"'--step-halvings'", "[0, 64]", "'65'"}},
         {"--max-deviation -1", {"'--max-deviation'", ">= 0", "'-1'"}},
         {"--max-normal-change 181", {"'--max-normal-change'", "[0, 180]", "'181'"}},
@@ -1564,7 +1579,7 @@ TEST_F(Cli, SmoothReportJsonHoldsTheRunAndTheMeasuresOfCompare)
   keys.insert(keys.end(), compare_keys.begin(), compare_keys.end());
   EXPECT_EQ(top_level_keys(json), keys) << json;
   EXPECT_NE(json.find("\"method\": \"td\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"projection\": \"none\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"projection\": \"input\""), std::string::npos) << json; // td's default
   EXPECT_EQ(json_number(json, "iterations"), 4);
   EXPECT_EQ(json_number(json, "projection_fallbacks"), 0);
   // The passes and moves of the summary.
@@ -1677,11 +1692,9 @@ TEST_F(Cli, ProjectJetStaysCloserToTheSurfaceAndReportsFallbacks)
 {
   if(!built_with(*this, "jet")) GTEST_SKIP() << "built without Eigen";
   ok("generate cubic --size 24 --quiet " + q(file("grid.off")));
-  // Against the paper's TD (td's default is --acceptance search, issue 10).
+  // Against the paper's TD (td's default is --acceptance blend --project input, issue 10).
   const std::string base = "smooth --iterations 5 --acceptance strict " + q(file("grid.off")) + " ";
-  ok(base + q(file("plain.off")));
-  ok(base + "--project none " + q(file("none.off")));
-  EXPECT_EQ(read_file(file("none.off")), read_file(file("plain.off")));
+  ok(base + "--project none " + q(file("plain.off")));
   const std::string tangent = ok(base + "--project tangent " + q(file("tangent.off")));
   EXPECT_NE(tangent.find("projection tangent: "), std::string::npos) << tangent;
   const std::string said = ok(base + "--project jet --report " + q(file("jet.json")) + " " + q(file("jet.off")));
@@ -1706,7 +1719,7 @@ TEST_F(Cli, ProjectLeavesAPlaneMeshAsPlainTdDoes)
 {
   ok("generate plane --size 12 --quiet " + q(file("plane.off")));
   ok("smooth --quiet --iterations 3 " + q(file("plane.off")) + " " + q(file("plain.off")));
-  for(const char* p : {"tangent", "jet", "input"})
+  for(const char* p : {"none", "tangent", "jet", "input"})
   {
     if(std::string(p) == "jet" && !built_with(*this, "jet")) continue;
     ok("smooth --quiet --iterations 3 --project " + std::string(p) + " " + q(file("plane.off")) + " " + q(file("p.off")));
@@ -1718,8 +1731,10 @@ TEST_F(Cli, ProjectInputKeepsTheVerticesOnTheInputFacets)
 {
   ok("generate cubic --size 24 --quiet " + q(file("grid.off")));
   const std::string in = q(file("grid.off"));
-  ok("smooth --quiet " + in + " " + q(file("td.off")));
+  ok("smooth --quiet --project none " + in + " " + q(file("td.off")));
   ok("smooth --quiet --project input " + in + " " + q(file("input.off")));
+  ok("smooth --quiet " + in + " " + q(file("default.off")));
+  EXPECT_EQ(read_file(file("default.off")), read_file(file("input.off"))) << "input is td's default";
   // compare's deviation: the distance of the result's vertices to the faces of IN.
   const std::string td = ok("compare --json " + in + " " + q(file("td.off")));
   const std::string on_input = ok("compare --json " + in + " " + q(file("input.off")));
