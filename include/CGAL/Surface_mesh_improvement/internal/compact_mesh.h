@@ -90,7 +90,11 @@ public:
         corner_.push_back(std::uint32_t(get(vim, target(h, pmesh))));
       corner_start_.push_back(std::uint32_t(corner_.size()));
     }
-    if(in_order && corner_start_.size() == face_count + 1) return;
+    if(in_order && corner_start_.size() == face_count + 1)
+    {
+      drop_corner_starts_if_uniform();
+      return;
+    }
     corner_.clear();
     corner_start_.assign(face_count + 1, 0);
     for(face_descriptor f : faces(pmesh))
@@ -103,6 +107,7 @@ public:
       for(halfedge_descriptor h : halfedges_around_face(halfedge(f, pmesh), pmesh))
         corner_[k++] = std::uint32_t(get(vim, target(h, pmesh)));
     }
+    drop_corner_starts_if_uniform();
   }
 
   static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
@@ -145,6 +150,17 @@ public:
       free_index.reserve(free_vertices);
       curve.reserve(free_vertices);
       has_local_star.reserve(free_vertices);
+    }
+
+    // Gives back the room reserved beyond the records (the reservation is an estimate).
+    void shrink_to_fit()
+    {
+      for(auto* v : {&ring.start, &ring.values, &star.start, &star.values, &free_index}) v->shrink_to_fit();
+      joined_by_edge.shrink_to_fit();
+      star_corner.shrink_to_fit();
+      has_local_star.shrink_to_fit();
+      free_vertex.shrink_to_fit();
+      curve.shrink_to_fit();
     }
 
     void drop_last()
@@ -268,6 +284,9 @@ public:
       (void)parallel;
       r_.reserve(n, n * ring_entries_per_vertex);
       add_range(r_, 0, n);
+      // The reservation counts every halfedge plus one per vertex; the slack
+      // would stay allocated for the whole call, at its peak (issue 6).
+      r_.shrink_to_fit();
     }
     slot_of_index_.assign(position_.size(), no_slot);
     for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
@@ -299,6 +318,11 @@ public:
   Index_span star(std::size_t slot) const { return r_.star.row(slot); }
   Index_span corners_of(std::uint32_t f) const
   {
+    if(uniform_degree_ != 0)
+    {
+      const std::uint32_t* first = corner_.data() + std::size_t(uniform_degree_) * f;
+      return {first, first + uniform_degree_};
+    }
     return {corner_.data() + corner_start_[f], corner_.data() + corner_start_[f + 1]};
   }
   const Vec3& point(std::uint32_t i) const { return position_[i]; }
@@ -335,7 +359,10 @@ public:
     return n;
   }
   std::size_t number_of_vertex_indices() const { return position_.size(); }
-  std::size_t number_of_face_indices() const { return corner_start_.size() - 1; }
+  std::size_t number_of_face_indices() const
+  {
+    return uniform_degree_ != 0 ? corner_.size() / uniform_degree_ : corner_start_.size() - 1;
+  }
 
   // Signed quality of face `f` (by index) along the unit vector `n`.
   double signed_quality_of(std::uint32_t f, const Vec3& n) const
@@ -363,7 +390,25 @@ private:
   VertexIndexMap vim_;
   FaceIndexMap fim_;
   std::vector<Vec3> position_;
+  // Face f's corners are corner_[corner_start_[f] .. corner_start_[f + 1]), or,
+  // when every face index has the same number of corners, corner_[d f .. d f + d)
+  // with d = uniform_degree_ and no corner_start_ (4 bytes a face less at the
+  // peak of a call, issue 6).
   std::vector<std::uint32_t> corner_start_, corner_;
+  std::uint32_t uniform_degree_ = 0;
+
+  void drop_corner_starts_if_uniform()
+  {
+    corner_.shrink_to_fit(); // reserved for triangles: quads overran it
+    const std::size_t faces = corner_start_.size() - 1;
+    if(faces == 0) return;
+    const std::uint32_t d = corner_start_[1] - corner_start_[0];
+    if(d == 0 || std::size_t(d) * faces != corner_.size()) return;
+    for(std::size_t f = 0; f < faces; ++f)
+      if(corner_start_[f] != d * f) return;
+    uniform_degree_ = d;
+    std::vector<std::uint32_t>().swap(corner_start_);
+  }
   // One walk around `v`: appends its records to `r` (see add_and_classify()).
   template <class IsCurveEdge>
   void record(Free_vertex_records& r, vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind) const

@@ -385,11 +385,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // The normal bound reads two rings out: with it, every vertex is visited.
   const bool may_skip = !bound_normals;
   std::vector<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0, 0);
-  struct Settled
+  struct Settled // 8 bytes: one per free vertex, so it counts in the peak memory of a call (issue 6)
   {
-    std::uint32_t since = 0;  // the sweep of the visit that moved nothing; 0 when not settled
-    std::int8_t outcome = 0;  // what that visit returned (0 or -1)
-    std::uint32_t bounded = 0; // and how many tries the bounds refused in it
+    std::uint32_t since = 0;   // the sweep of the visit that moved nothing; 0 when not settled
+    std::uint16_t bounded = 0; // how many tries the bounds refused in it (a visit makes at most a few hundred)
+    std::int8_t outcome = 0;   // what that visit returned (0 or -1)
   };
   std::vector<Settled> settled(may_skip ? n_free : 0);
   std::uint32_t sweep = 0; // the current colour-class sweep, from 1
@@ -648,7 +648,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     {
       state.since = sweep;
       state.outcome = std::int8_t(outcome);
-      state.bounded = std::uint32_t(bounded - bounded_before);
+      state.bounded = std::uint16_t((std::min)(bounded - bounded_before, std::size_t(0xFFFF)));
     }
     return outcome;
   };
