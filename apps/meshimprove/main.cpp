@@ -84,8 +84,8 @@ const char* const formats_help =
 unsigned int default_thread_count() { return (std::max)(1u, std::thread::hardware_concurrency()); }
 
 constexpr std::uint64_t max_thread_count = 4096;
-// `--acceptance search` (issue 10): the line search of the default of --method td,
-// chosen with benchmark/paper/paper_experiments --only quality (RESULTS.md, issue 10).
+// `--acceptance search` (issue 10): the relaxed rule, the centroid fallback and a
+// line search, measured with benchmark/paper/paper_experiments --only quality (RESULTS.md, issue 10).
 constexpr unsigned int search_step_halvings = 3;
 constexpr unsigned int search_step_extensions = 3;
 // `--acceptance blend` (issue 10), the default of --method td with --project input:
@@ -211,14 +211,16 @@ void print_smooth_help(std::ostream& os)
         "                   when FILE ends in .json (the keys \"input\", \"output\",\n"
         "                   \"method\", \"iterations\", \"passes\", \"moves\",\n"
         "                   \"free_vertices\", \"projection\", \"projection_fallbacks\",\n"
-        "                   then those of 'compare --json'), else text\n"
+        "                   \"acceptance\", \"centroid_blend\", then those of 'compare\n"
+        "                   --json'), else text\n"
         "  --png FILE.png   also write a 1200 x 600 picture: IN and OUT side by side, each\n"
         "                   face coloured by its signed quality along the reference\n"
         "                   normals of IN (the summary's columns), with the colour scale\n"
         "  --project P      (--method td only) where TD's candidate position goes before\n"
         "                   the quality check: input (the default: to the closest point\n"
         "                   of IN's faces, so that the vertices slide on IN, whose shape\n"
-        "                   is kept to rounding), none (the paper's TD), tangent (the\n"
+        "                   is kept to rounding), none (no projection; with --acceptance\n"
+        "                   strict, the paper's TD), tangent (the\n"
         "                   move projected onto the tangent plane of IN at the vertex)\n"
         "                   or jet (onto a degree-3 polynomial surface fitted to the\n"
         "                   2-ring of the vertex in IN, CGAL's Monge_via_jet_fitting, so\n"
@@ -228,7 +230,8 @@ void print_smooth_help(std::ostream& os)
         "                   degree 2, or to plain TD; tangent: to plain TD)\n"
         "  -h, --help       show this help\n"
         "\n"
-        "Control of the moves (every method; each is off unless given):\n";
+        "Control of the moves (every method; each is off unless given, but td's\n"
+        "--acceptance, blend unless given):\n";
   const std::pair<const char*, const char*> move_controls[] = {
     {"--acceptance A",
      "when the quality check keeps a move: strict (the paper's rule, the default of every method but td: the smallest "
@@ -818,6 +821,7 @@ struct Smooth_run
   const std::string& in;
   const std::string& out;
   const char* method;
+  const std::string& acceptance; // the value of --acceptance, or the method's default
   const Smoothing_options& options;
   bool projection_given;
   const SMI::Improvement_report& report;
@@ -832,8 +836,9 @@ std::string smooth_report_json(const Smooth_run& run, const Comparison& c)
      << ", \"passes\": " << run.report.number_of_passes() << ", \"moves\": " << run.report.number_of_moves()
      << ", \"free_vertices\": " << run.report.number_of_free_vertices
      << ", \"projection\": " << json_string(projection_name(run.options.projection))
-     << ", \"projection_fallbacks\": " << run.report.number_of_projection_fallbacks << ", "
-     << comparison_json_members(c) << "}\n";
+     << ", \"projection_fallbacks\": " << run.report.number_of_projection_fallbacks
+     << ", \"acceptance\": " << json_string(run.acceptance) << ", \"centroid_blend\": " << json_number(run.options.centroid_blend)
+     << ", " << comparison_json_members(c) << "}\n";
   return os.str();
 }
 
@@ -849,6 +854,8 @@ std::string smooth_report_text(const Smooth_run& run, const Comparison& c)
      << " free vertices\n"
      << "  projection  " << projection_name(run.options.projection);
   if(run.projection_given) os << ", " << run.report.number_of_projection_fallbacks << " fallbacks";
+  os << "\n  acceptance  " << run.acceptance;
+  if(run.options.centroid_blend > 0) os << ", centroid blend " << number_text(run.options.centroid_blend);
   os << "\n";
   print_comparison_text(os, c, run.in, run.out);
   return os.str();
@@ -930,8 +937,14 @@ int run_smooth(const std::vector<std::string>& args)
   }
   else
     throw usage_error(command, "option '--acceptance' needs strict, relaxed, blend or search, got '" + acceptance + "'");
+  // The blend moves TD's candidate: the other methods have their own targets.
+  if(acceptance == "blend" && !td)
+    throw usage_error(command, "option '--acceptance blend' works with --method td only, not with " + method_name);
   if(const auto w = arguments.value("--centroid-blend"))
+  {
     options.centroid_blend = parse_real(*w, "--centroid-blend", 0, 1, command);
+    if(!td) throw usage_error(command, "option '--centroid-blend' works with --method td only, not with " + method_name);
+  }
   if(const auto n = arguments.value("--step-halvings"))
     options.step_halvings = static_cast<unsigned int>(parse_integer(*n, "--step-halvings", 0, 64, command));
   const std::optional<double> max_deviation =
@@ -1068,7 +1081,7 @@ int run_smooth(const std::vector<std::string>& args)
   if(report_path)
   {
     const Comparison comparison = compared(*input_soup, in, soup, out);
-    Smooth_run run{in, out, method->name, options,
+    Smooth_run run{in, out, method->name, acceptance, options,
                    arguments.has("--project") || options.projection != SMI::Projection::NONE, report};
     write_text_atomically(has_extension(*report_path, ".json") ? smooth_report_json(run, comparison)
                                                                 : smooth_report_text(run, comparison),
@@ -1100,9 +1113,10 @@ int run_smooth(const std::vector<std::string>& args)
                        (acceptance == "search" ? " (relaxed, centroid fallback, " + std::to_string(options.step_halvings) +
                                                    " step halvings, " + std::to_string(options.step_extensions) +
                                                    " step extensions)"
-                                               : acceptance == "blend" ? " (relaxed, centroid fallback, centroid blend)"
+                                               : acceptance == "blend" ? " (relaxed, centroid fallback)"
                                                                        : std::string()));
-  if(arguments.has("--centroid-blend")) settings.push_back("centroid blend " + number_text(options.centroid_blend));
+  if(td && options.centroid_blend > 0 && (arguments.has("--acceptance") || arguments.has("--centroid-blend")))
+    settings.push_back("centroid blend " + number_text(options.centroid_blend));
   if(arguments.has("--step-halvings")) settings.push_back("step halvings " + std::to_string(options.step_halvings));
   if(max_deviation)
     settings.push_back("max deviation " + number_text(*max_deviation) + " of the diagonal (" +
@@ -1154,9 +1168,17 @@ int run_smooth(const std::vector<std::string>& args)
     }
   }
   if(options.step_halvings > 0) os << "  moves kept after step halving: " << report.moves_after_step_halving << "\n";
-  if(td && !arguments.has("--acceptance") && !arguments.has("--project"))
-    os << "  acceptance blend, projection input (td's default: relaxed rule, centroid fallback, candidates halfway to\n"
-          "  the centroid, vertices kept on IN's faces; --acceptance strict --project none gives the paper's TD)\n";
+  if(td && (!arguments.has("--acceptance") || !arguments.has("--project")))
+  {
+    std::string defaults;
+    if(!arguments.has("--acceptance"))
+      defaults = "acceptance blend (relaxed rule, centroid fallback, candidates " + number_text(options.centroid_blend) +
+                 " of the way to the centroid)";
+    if(!arguments.has("--project"))
+      defaults += std::string(defaults.empty() ? "" : ", ") + "projection input (vertices kept on IN's faces)";
+    os << wrapped("td's defaults: " + defaults + "; --acceptance strict --project none gives the paper's TD", "  ",
+                  "  ");
+  }
   if(arguments.has("--project") || options.projection != SMI::Projection::NONE)
     os << "  projection " << projection_name(options.projection) << ": " << report.number_of_projection_fallbacks
        << " of " << report.number_of_free_vertices << " free vertices fell back (" << projection_fallback_meaning(options.projection)

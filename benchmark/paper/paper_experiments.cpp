@@ -2477,7 +2477,7 @@ void run_quality(Context& ctx)
   const std::string default_name =
     "TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection (meshimprove's default)";
   // Its named parameters, in front of `np`.
-  auto default_td = [&](const auto& np) {
+  auto search_td = [&](const auto& np) {
     return SMI::parameters::acceptance_rule(
       relaxed, SMI::parameters::centroid_fallback(
                  true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np))));
@@ -2528,7 +2528,7 @@ void run_quality(Context& ctx)
                          true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(1u, np_of(p, h))))));
      }},
     {search_name, false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(m, default_td(np_of(p, h)));
+       return SMI::trapezium_drawing(m, search_td(np_of(p, h)));
      }},
     {"TD relaxed + input-surface projection", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(
@@ -2543,7 +2543,7 @@ void run_quality(Context& ctx)
      }},
     {"TD relaxed + centroid fallback + line search + input-surface projection", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(m, default_td(SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))));
+       return SMI::trapezium_drawing(m, search_td(SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))));
      }},
     {"TD relaxed + centroid fallback + centroid blend 0.5", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
@@ -2561,12 +2561,12 @@ void run_quality(Context& ctx)
      }},
     {"TD relaxed + centroid fallback + line search + centroid blend 0.5", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(m, default_td(SMI::parameters::centroid_blend(0.5, np_of(p, h))));
+       return SMI::trapezium_drawing(m, search_td(SMI::parameters::centroid_blend(0.5, np_of(p, h))));
      }},
 #ifdef CGAL_EIGEN3_ENABLED
     {"TD relaxed + centroid fallback + line search + jet projection", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(m, default_td(SMI::parameters::projection(SMI::Projection::JET, np_of(p, h))));
+       return SMI::trapezium_drawing(m, search_td(SMI::parameters::projection(SMI::Projection::JET, np_of(p, h))));
      }},
 #endif
   };
@@ -2733,18 +2733,21 @@ void run_quality(Context& ctx)
                             gain_and_share(paper_td), gain_and_share(best_td),
                             best_td < methods.size() && !(reference_gain > 0) ? "yes (no peer gains)" : reached ? "yes" : "no"});
     {
-      std::size_t search = methods.size();
+      std::size_t chosen = methods.size(); // meshimprove's default
       for(std::size_t i = 0; i < methods.size(); ++i)
-        if(methods[i].name == default_name && out[i].ran) search = i;
-      summary.rows.back().push_back(gain_and_share(search));
+        if(methods[i].name == default_name && out[i].ran) chosen = i;
+      summary.rows.back().push_back(gain_and_share(chosen));
       // Which peers that invert nothing are closer to the start surface, turn the normals less, or (cubic) stay closer to the analytic surface.
       std::string ahead[3];
-      for(std::size_t i = 0; i < methods.size() && search < methods.size(); ++i)
+      for(std::size_t i = 0; i < methods.size() && chosen < methods.size(); ++i)
       {
         if(!methods[i].peer || !out[i].ran || out[i].turned != 0) continue;
-        if(out[i].distance < out[search].distance) ahead[0] += (ahead[0].empty() ? "" : ", ") + methods[i].name;
-        if(out[i].normal < out[search].normal) ahead[1] += (ahead[1].empty() ? "" : ", ") + methods[i].name;
-        if(in.cubic && out[i].e_aver < out[search].e_aver) ahead[2] += (ahead[2].empty() ? "" : ", ") + methods[i].name;
+        // Ahead by more than rounding: two methods that keep the vertices on the
+        // start's faces both have distances of about 1e-17 of the diagonal.
+        if(out[i].distance < out[chosen].distance - 1e-12) ahead[0] += (ahead[0].empty() ? "" : ", ") + methods[i].name;
+        if(out[i].normal < out[chosen].normal - 1e-9) ahead[1] += (ahead[1].empty() ? "" : ", ") + methods[i].name;
+        if(in.cubic && out[i].e_aver < out[chosen].e_aver - 1e-12)
+          ahead[2] += (ahead[2].empty() ? "" : ", ") + methods[i].name;
       }
       for(std::string& a : ahead)
         if(a.empty()) a = "none";

@@ -985,9 +985,9 @@ std::string plane_with_jittered_border_off(int n)
 }
 
 const char* const move_controls[] = {"--acceptance relaxed", "--acceptance strict", "--acceptance search",
-                                     "--acceptance blend",   "--centroid-blend 0.3", "--step-halvings 3",
-                                     "--step-halvings 0",    "--max-deviation 0.01", "--max-normal-change 5",
-                                     "--min-gain 0.001",     "--slide-border",       "--sharp-angle 45"};
+                                     "--step-halvings 3",    "--step-halvings 0",    "--max-deviation 0.01",
+                                     "--max-normal-change 5", "--min-gain 0.001",    "--slide-border",
+                                     "--sharp-angle 45"};
 
 TEST_F(Cli, EveryMoveControlIsAcceptedByEveryMethod)
 {
@@ -1007,6 +1007,18 @@ TEST_F(Cli, EveryMoveControlIsAcceptedByEveryMethod)
     ok("smooth --iterations 2 --method " + std::string(method) +
        " --acceptance=relaxed --step-halvings=2 --max-deviation=0.01 --max-normal-change=5 --min-gain=0 --slide-border"
        " --sharp-angle=45 " + q(file("grid.off")) + " " + q(file("out.off")));
+  }
+  // The blend moves TD's candidate: td takes it, the other methods refuse it.
+  for(const char* control : {"--acceptance blend", "--centroid-blend 0.3"})
+  {
+    EXPECT_NE(ok("smooth --iterations 2 " + std::string(control) + " " + q(file("grid.off")) + " " + q(file("out.off")))
+                .find("  options: "),
+              std::string::npos)
+      << control;
+    const Result r = meshimprove("smooth --method bds " + std::string(control) + " " + q(file("grid.off")) + " " +
+                                 q(file("out.off")));
+    EXPECT_EQ(r.exit_code, 1) << control;
+    EXPECT_NE(r.err.find("--method td only"), std::string::npos) << control << ": " << r.err;
   }
   // The methods without the quality check say which options do nothing for them.
   const std::string summary = ok("smooth --method laplacian --acceptance relaxed --min-gain 0.1 " + q(file("grid.off")) +
@@ -1080,10 +1092,13 @@ TEST_F(Cli, MaxDeviationIgnoresIsolatedVertices)
   with_isolated << "1000 1000 1000\n";
   for(const auto& f : grid.faces) with_isolated << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
   write_file(file("isolated.off"), with_isolated.str());
-  ok("smooth --quiet --iterations 5 --max-deviation 1e-4 " + q(file("isolated.off")) + " " + q(file("bounded.off")));
+  // Off td's default projection onto IN, so that the bound has moves to refuse.
+  const std::string summary = ok("smooth --iterations 5 --project none --max-deviation 1e-4 " + q(file("isolated.off")) +
+                                 " " + q(file("bounded.off")));
   const Comparison c = parse_compare_json(ok("compare --json " + q(file("isolated.off")) + " " + q(file("bounded.off"))));
   EXPECT_LE(c.change.at("relative_deviation").max, 1e-4 + 1e-12);
-  EXPECT_GT(c.change.at("relative_deviation").max, 0.0);
+  EXPECT_GT(c.change.at("relative_deviation").max, 1e-6);
+  EXPECT_GT(summary_count(summary, "refused by the bounds: "), 0) << summary;
 }
 
 TEST_F(Cli, MaxNormalChangeBoundsTheNormalChange)
@@ -1234,8 +1249,12 @@ TEST_F(Cli, RelaxedAcceptanceGainsAtLeastAsMuchAsStrict)
   EXPECT_TRUE(read_file(file("default.off")) == read_file(file("blend.off")));
   EXPECT_FALSE(read_file(file("default.off")) == read_file(file("search.off")));
   EXPECT_FALSE(read_file(file("default.off")) == read_file(file("strict.off")));
-  EXPECT_NE(by_default.find("acceptance blend, projection input (td's default"), std::string::npos) << by_default;
-  EXPECT_NE(blend.find("acceptance blend (relaxed, centroid fallback, centroid blend)"), std::string::npos) << blend;
+  EXPECT_NE(by_default.find("td's defaults: acceptance blend (relaxed rule, centroid fallback, candidates\n"),
+            std::string::npos)
+    << by_default;
+  EXPECT_NE(by_default.find("0.5 of the way to the centroid), projection input"), std::string::npos) << by_default;
+  EXPECT_EQ(by_default.find("  options: "), std::string::npos) << "no option given: " << by_default;
+  EXPECT_NE(blend.find("acceptance blend (relaxed, centroid fallback), centroid blend 0.5"), std::string::npos) << blend;
   // --centroid-blend 0.5 is what blend adds to relaxed + the centroid fallback; 0 takes it away.
   ok("smooth --quiet --iterations 5 --acceptance blend --centroid-blend 0 --project input " + q(file("grid.off")) + " " +
      q(file("blend0.off")));
@@ -1574,12 +1593,15 @@ TEST_F(Cli, SmoothReportJsonHoldsTheRunAndTheMeasuresOfCompare)
   const std::string json = read_file(file("report.json"));
   ASSERT_FALSE(json.empty());
   EXPECT_EQ(std::count(json.begin(), json.end(), '\n'), 1) << json;
-  std::vector<std::string> keys = {"input", "output", "method", "iterations", "passes", "moves", "free_vertices",
-                                   "projection", "projection_fallbacks"};
+  std::vector<std::string> keys = {"input",      "output",     "method",         "iterations",
+                                   "passes",     "moves",      "free_vertices",  "projection",
+                                   "projection_fallbacks", "acceptance", "centroid_blend"};
   keys.insert(keys.end(), compare_keys.begin(), compare_keys.end());
   EXPECT_EQ(top_level_keys(json), keys) << json;
   EXPECT_NE(json.find("\"method\": \"td\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"projection\": \"input\""), std::string::npos) << json; // td's default
+  EXPECT_NE(json.find("\"projection\": \"input\""), std::string::npos) << json; // td's defaults
+  EXPECT_NE(json.find("\"acceptance\": \"blend\""), std::string::npos) << json;
+  EXPECT_EQ(json_number(json, "centroid_blend"), 0.5) << json;
   EXPECT_EQ(json_number(json, "iterations"), 4);
   EXPECT_EQ(json_number(json, "projection_fallbacks"), 0);
   // The passes and moves of the summary.
@@ -1617,6 +1639,7 @@ TEST_F(Cli, SmoothReportTextEndsWithTheTableOfCompare)
   EXPECT_EQ(report.substr(report.size() - compare.size()), compare);
   EXPECT_EQ(report.rfind("meshimprove smooth report\n", 0), 0u) << report;
   EXPECT_NE(report.find("method      td, 2 of 2 passes"), std::string::npos) << report;
+  EXPECT_NE(report.find("\n  acceptance  blend, centroid blend 0.5\n"), std::string::npos) << report;
   // A report whose name ends in .JSON, in any case, is JSON.
   ok("smooth --quiet --report " + q(file("r.JSON")) + " " + q(file("mixed.off")) + " " + q(file("o2.off")));
   EXPECT_EQ(read_file(file("r.JSON")).rfind("{\"input\": ", 0), 0u);
@@ -1718,12 +1741,17 @@ TEST_F(Cli, ProjectJetStaysCloserToTheSurfaceAndReportsFallbacks)
 TEST_F(Cli, ProjectLeavesAPlaneMeshAsPlainTdDoes)
 {
   ok("generate plane --size 12 --quiet " + q(file("plane.off")));
-  ok("smooth --quiet --iterations 3 " + q(file("plane.off")) + " " + q(file("plain.off")));
-  for(const char* p : {"none", "tangent", "jet", "input"})
+  // The paper's TD as the baseline, and td's default acceptance (the blend) too.
+  for(const char* acceptance : {"strict", "blend"})
   {
-    if(std::string(p) == "jet" && !built_with(*this, "jet")) continue;
-    ok("smooth --quiet --iterations 3 --project " + std::string(p) + " " + q(file("plane.off")) + " " + q(file("p.off")));
-    EXPECT_EQ(read_file(file("p.off")), read_file(file("plain.off"))) << p;
+    const std::string base = "smooth --quiet --iterations 3 --acceptance " + std::string(acceptance);
+    ok(base + " --project none " + q(file("plane.off")) + " " + q(file("plain.off")));
+    for(const char* p : {"tangent", "jet", "input"})
+    {
+      if(std::string(p) == "jet" && !built_with(*this, "jet")) continue;
+      ok(base + " --project " + std::string(p) + " " + q(file("plane.off")) + " " + q(file("p.off")));
+      EXPECT_EQ(read_file(file("p.off")), read_file(file("plain.off"))) << acceptance << ", " << p;
+    }
   }
 }
 

@@ -16,6 +16,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace CGAL {
@@ -27,7 +28,8 @@ namespace internal {
 // engine runs, around the plain TD rule.
 template <class ConcurrencyTag, class VertexRange, class PolygonMesh, class NamedParameters>
 Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_range, PolygonMesh& pmesh,
-                                                     Projection projection, const NamedParameters& np)
+                                                     Projection projection, const Trapezium_rule& td,
+                                                     const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -53,7 +55,7 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
   Improvement_report report;
   if(projection == Projection::TANGENT_PLANE)
   {
-    const Tangent_plane_projection_rule<Trapezium_rule, Vertex_index_map> rule(Trapezium_rule(), pmesh, vpm, vim,
+    const Tangent_plane_projection_rule<Trapezium_rule, Vertex_index_map> rule(td, pmesh, vpm, vim,
                                                                                prepared, parallel);
     report = run_smoother<ConcurrencyTag>(vertex_range, pmesh, rule, np, /*safety_by_default=*/true);
     report.number_of_projection_fallbacks = rule.number_of_fallbacks();
@@ -62,14 +64,14 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
   else if(projection == Projection::INPUT_SURFACE)
   {
     auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
-    const Input_surface_projection_rule<Trapezium_rule, Vertex_index_map> rule(Trapezium_rule(), pmesh, vpm, vim, fim,
+    const Input_surface_projection_rule<Trapezium_rule, Vertex_index_map> rule(td, pmesh, vpm, vim, fim,
                                                                                prepared, parallel);
     report = run_smoother<ConcurrencyTag>(vertex_range, pmesh, rule, np, /*safety_by_default=*/true);
   }
 #ifdef CGAL_EIGEN3_ENABLED
   else
   {
-    const Jet_projection_rule<Trapezium_rule, Vertex_index_map> rule(Trapezium_rule(), pmesh, vpm, vim, prepared,
+    const Jet_projection_rule<Trapezium_rule, Vertex_index_map> rule(td, pmesh, vpm, vim, prepared,
                                                                      parallel);
     report = run_smoother<ConcurrencyTag>(vertex_range, pmesh, rule, np, /*safety_by_default=*/true);
     report.number_of_projection_fallbacks = rule.number_of_fallbacks();
@@ -190,7 +192,7 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *                           to `(1 - w) TD + w C`, `C` the centroid of the vertex's edge neighbours moved into the
  *                           tangent plane of its star, before the projection (if any) and the quality check. TD's
  *                           targets make the faces isosceles; the centroid keeps the ring centred on the vertex, which
- *                           keeps the vertex normals close to those of the input for the same quality gain
+ *                           keeps the vertex normals closer to those of the input for the same quality gain
  *                           (`benchmark/paper/RESULTS.md`, issue 10). Vertices on a curve keep TD's chord rule.}
  *     \cgalParamType{double}
  *     \cgalParamDefault{`0` (the paper's TD)}
@@ -316,7 +318,8 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *
  * @throws std::invalid_argument when the quality check is on and a face around a
  *         free vertex is neither a triangle nor a quadrilateral, or when `projection` is
- *         `Projection::JET` without Eigen; the mesh is then left untouched.
+ *         `Projection::JET` without Eigen, or when `centroid_blend` is outside [0, 1]; the mesh
+ *         is then left untouched.
  *
  * @pre `pmesh` is a valid face graph.
  */
@@ -327,10 +330,14 @@ Improvement_report trapezium_drawing(const VertexRange& vertices, PolygonMesh& p
 {
   const Projection projection =
     parameters::choose_parameter(parameters::get_parameter(np, internal_np::projection_t()), Projection::NONE);
+  internal::Trapezium_rule td;
+  td.centroid_blend = parameters::choose_parameter(parameters::get_parameter(np, internal_np::centroid_blend_t()), 0.);
+  if(!(td.centroid_blend >= 0 && td.centroid_blend <= 1))
+    throw std::invalid_argument("Surface_mesh_improvement: centroid_blend must lie in [0, 1], not " +
+                                std::to_string(td.centroid_blend));
   if(projection != Projection::NONE)
-    return internal::trapezium_drawing_with_projection<ConcurrencyTag>(vertices, pmesh, projection, np);
-  return internal::run_smoother<ConcurrencyTag>(vertices, pmesh, internal::Trapezium_rule(), np,
-                                                /*safety_by_default=*/true);
+    return internal::trapezium_drawing_with_projection<ConcurrencyTag>(vertices, pmesh, projection, td, np);
+  return internal::run_smoother<ConcurrencyTag>(vertices, pmesh, td, np, /*safety_by_default=*/true);
 }
 
 /*!

@@ -475,6 +475,28 @@ private:
   std::vector<std::uint32_t> slot_of_index_;
 };
 
+// The centroid of the edge neighbours of the free vertex of `slot`, moved into
+// the plane through `p` normal to the unit vector `normal`; false when the
+// vertex has no edge neighbour. The untangling step and the centroid fallback
+// go there, and centroid_blend() (trapezium_rule.h) part of the way.
+template <class Compact>
+bool tangential_centroid_of(const Compact& cm, std::size_t slot, const Vec3& p, const Vec3& normal, Vec3& target)
+{
+  const Index_span ring = cm.ring(slot);
+  Vec3 centroid;
+  std::size_t count = 0;
+  for(std::size_t k = 0; k < ring.size(); ++k)
+    if(cm.joined_by_edge(slot, k))
+    {
+      centroid += cm.point(ring[k]);
+      ++count;
+    }
+  if(count == 0) return false;
+  const Vec3 move = centroid * (1.0 / double(count)) - p;
+  target = p + move - normal * dot(move, normal);
+  return true;
+}
+
 } // namespace internal
 } // namespace Surface_mesh_improvement
 } // namespace CGAL

@@ -62,9 +62,6 @@ struct Engine_settings
   // same direction are tried, and each is kept while it passes the check and
   // raises the mean quality of the star further.
   unsigned int step_extensions = 0;
-  // The rule's candidate moved this fraction of the way to the tangential
-  // centroid of the edge neighbours before it is checked: 0 is the rule alone.
-  double centroid_blend = 0;
 };
 
 // The smallest quality RELAXED acceptance may bring a star down to.
@@ -448,25 +445,12 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   // The centroid of the edge neighbours of the vertex of `slot`, moved into the
   // plane through `p` (the vertex's position) normal to the star's mean
-  // reference normal (its mean face normal without the quality check), so that
-  // it does not pull the vertex off the surface; false when the vertex has no
-  // edge neighbour.
+  // reference normal, so that it does not pull the vertex off the surface;
+  // false when the vertex has no edge neighbour.
   auto tangential_centroid = [&](std::uint32_t slot, const Vec3& p, Vec3& target) {
-    const Index_span ring = cm.ring(slot);
-    Vec3 centroid, normal;
-    std::size_t count = 0;
-    for(std::size_t k = 0; k < ring.size(); ++k)
-      if(cm.joined_by_edge(slot, k))
-      {
-        centroid += cm.point(ring[k]);
-        ++count;
-      }
-    if(count == 0) return false;
-    for(std::uint32_t f : cm.star(slot)) normal += reference.empty() ? normalized(cm.vector_area_of(f)) : reference[f];
-    normal = normalized(normal);
-    const Vec3 move = centroid * (1.0 / double(count)) - p;
-    target = p + move - normal * dot(move, normal);
-    return true;
+    Vec3 normal;
+    for(std::uint32_t f : cm.star(slot)) normal += reference[f];
+    return tangential_centroid_of(cm, slot, p, normalized(normal), target);
   };
 
   // Visits one free vertex; returns +1 when it moved, -1 when it was refused, 0 otherwise.
@@ -498,18 +482,6 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     }
     else if(!rule(v, cm, decision.candidate))
       return 0;
-    else if(settings.centroid_blend > 0)
-    {
-      // Issue 10: part of the way towards the centroid. The rule's targets make
-      // the faces regular; the centroid keeps the ring centred on the vertex,
-      // which is what keeps the vertex normals (the ring's vector area) in place.
-      Vec3 centroid;
-      if(tangential_centroid(slot, decision.old_position, centroid))
-      {
-        decision.candidate = decision.candidate * (1 - settings.centroid_blend) + centroid * settings.centroid_blend;
-        onto_rule_surface(decision.candidate);
-      }
-    }
     if(!is_finite(decision.candidate) || decision.candidate == decision.old_position) return 0;
 
     const Index_span star = cm.star(slot);

@@ -17,8 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <stdexcept>
-#include <string>
 #include <type_traits>
 
 namespace CGAL {
@@ -94,10 +92,6 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
     choose_parameter(get_parameter(np, smi_np::maximum_crease_change_t()), 1.0);
   settings.centroid_fallback = choose_parameter(get_parameter(np, smi_np::centroid_fallback_t()), false);
   settings.step_extensions = choose_parameter(get_parameter(np, smi_np::step_extensions_t()), 0u);
-  settings.centroid_blend = choose_parameter(get_parameter(np, smi_np::centroid_blend_t()), 0.);
-  if(!(settings.centroid_blend >= 0 && settings.centroid_blend <= 1))
-    throw std::invalid_argument("Surface_mesh_improvement: centroid_blend must lie in [0, 1], not " +
-                                std::to_string(settings.centroid_blend));
 
   return move_nodes(vertex_range, pmesh, vpm, is_constrained, is_feature, vim, fim, gt, rule, settings);
 }

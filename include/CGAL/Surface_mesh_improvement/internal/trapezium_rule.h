@@ -4,6 +4,7 @@
 #ifndef CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_TRAPEZIUM_RULE_H
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_TRAPEZIUM_RULE_H
 
+#include <CGAL/Surface_mesh_improvement/internal/compact_mesh.h>
 #include <CGAL/Surface_mesh_improvement/internal/mesh_access.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
 
@@ -111,8 +112,17 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
 // Trapezium Drawing as a position rule of the node-movement engine. The
 // neighbours are the vertices of the faces around p0: the one-ring of a
 // triangle mesh, all surrounding nodes of a quad mesh (paper, Figure 5a).
+//
+// With `centroid_blend` w > 0 (issue 10) the candidate is moved the fraction w
+// of the way to the centroid of the edge neighbours, taken in the plane of the
+// star's faces at their current positions. TD's targets make the faces
+// isosceles; the centroid centres the ring on the vertex, and the vertex
+// normal (the vector area of the ring polygon) moves less. The projection rules
+// wrap this rule, so a blended candidate is projected like TD's own.
 struct Trapezium_rule
 {
+  double centroid_blend = 0;
+
   template <class vertex_descriptor, class Compact>
   bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
   {
@@ -124,7 +134,17 @@ struct Trapezium_rule
       std::size_t size() const { return ring.size(); }
       const Vec3& operator[](std::size_t i) const { return mesh.point(ring[i]); }
     };
-    return trapezium_position(mesh.position(v), Ring_points{mesh, mesh.ring(mesh.slot_of(v))}, candidate);
+    const std::size_t slot = mesh.slot_of(v);
+    const Vec3 p0 = mesh.position(v);
+    if(!trapezium_position(p0, Ring_points{mesh, mesh.ring(slot)}, candidate)) return false;
+    if(centroid_blend > 0)
+    {
+      Vec3 normal, centroid;
+      for(std::uint32_t f : mesh.star(slot)) normal += mesh.vector_area_of(f);
+      if(tangential_centroid_of(mesh, slot, p0, normalized(normal), centroid))
+        candidate = candidate * (1 - centroid_blend) + centroid * centroid_blend;
+    }
+    return true;
   }
 };
 
