@@ -350,6 +350,12 @@ public:
     return quad_signed_quality(a, b, c, patch_point(slot, lc[3]), n);
   }
 
+  // The reference normals of the quality check (unit, by face index), once the
+  // engine has computed them; null without the check. A rule that needs the
+  // frame the check measures in (the tangent plane of a star, say) reads them here.
+  void set_reference_normals(const std::vector<Vec3>* normals) { reference_normals_ = normals; }
+  const std::vector<Vec3>* reference_normals() const { return reference_normals_; }
+
   // Vector area (twice the area times the unit normal, for a planar face) of face `f` by index.
   Vec3 vector_area_of(std::uint32_t f) const
   {
@@ -396,6 +402,7 @@ private:
   // peak of a call, issue 6).
   std::vector<std::uint32_t> corner_start_, corner_;
   std::uint32_t uniform_degree_ = 0;
+  const std::vector<Vec3>* reference_normals_ = nullptr;
 
   void drop_corner_starts_if_uniform()
   {

@@ -244,6 +244,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
                                       std::to_string(cm.corners_of(f).size()) +
                                       " sides; only triangles and quadrilaterals have a signed quality");
     reference = compute_reference_normals_of_copy(pmesh, cm, fim, settings.parallel).normal_of_face;
+    cm.set_reference_normals(&reference);
   }
 
   // Hard bounds, from a frozen copy of the input.

@@ -114,8 +114,8 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
 // triangle mesh, all surrounding nodes of a quad mesh (paper, Figure 5a).
 //
 // With `centroid_blend` w > 0 (issue 10) the candidate is moved the fraction w
-// of the way to the centroid of the edge neighbours, taken in the plane of the
-// star's faces at their current positions. TD's targets make the faces
+// of the way to the centroid of the edge neighbours, taken in the tangent plane
+// of the star (its mean reference normal). TD's targets make the faces
 // isosceles; the centroid centres the ring on the vertex, and the vertex
 // normal (the vector area of the ring polygon) moves less. The projection rules
 // wrap this rule, so a blended candidate is projected like TD's own.
@@ -139,8 +139,11 @@ struct Trapezium_rule
     if(!trapezium_position(p0, Ring_points{mesh, mesh.ring(slot)}, candidate)) return false;
     if(centroid_blend > 0)
     {
+      // The tangent plane of the star: its mean reference normal, as for the
+      // engine's centroid fallback (robust to a folded face), else its vector area.
       Vec3 normal, centroid;
-      for(std::uint32_t f : mesh.star(slot)) normal += mesh.vector_area_of(f);
+      const std::vector<Vec3>* reference = mesh.reference_normals();
+      for(std::uint32_t f : mesh.star(slot)) normal += reference ? (*reference)[f] : mesh.vector_area_of(f);
       if(tangential_centroid_of(mesh, slot, p0, normalized(normal), centroid))
         candidate = candidate * (1 - centroid_blend) + centroid * centroid_blend;
     }
