@@ -237,13 +237,13 @@ void print_smooth_help(std::ostream& os)
      "when the quality check keeps a move: strict (the paper's rule, the default of every method but td: the smallest "
      "quality of the faces around the vertex strictly rises), relaxed (that smallest quality may fall, but not below "
      "min(its old value, 0.1), and the mean quality of those faces strictly rises: more moves are kept), blend "
-     "(the default of td: relaxed, a vertex whose candidate is refused tries the tangential centroid of its "
+     "(td only, its default: relaxed, a vertex whose candidate is refused tries the tangential centroid of its "
      "neighbours, and every candidate is moved halfway to that centroid first, see --centroid-blend) or search "
      "(relaxed with that fallback, no blend, and a kept step is halved up to 3 times when refused and doubled up to "
      "3 times while the mean quality of its faces rises; --step-halvings overrides the 3 halvings). With each, no "
      "face that was not inverted becomes inverted"},
-    {"--centroid-blend W", "move each candidate the fraction W of the way to the centroid of the vertex's edge "
-                           "neighbours (in the tangent plane of its faces) before the quality check; W in [0, 1], "
+    {"--centroid-blend W", "(td only) move each candidate the fraction W of the way to the centroid of the vertex's edge "
+                           "neighbours (in the tangent plane of its faces) before the projection and the quality check; W in [0, 1], "
                            "0.5 with --acceptance blend, else 0. It keeps the vertex normals closer to those of IN for "
                            "the same quality gain"},
     {"--step-halvings N", "when a move is refused, try 1/2, 1/4, ... of it, up to N times, and keep the first that "
