@@ -917,6 +917,10 @@ int run_smooth(const std::vector<std::string>& args)
   // search instead of the blend; `strict` is the paper's rule alone. The other
   // methods keep `strict` as their default.
   const bool td = method_name == "td";
+  // The options that act on TD's candidate: the other methods have their own targets.
+  auto td_only = [&](const std::string& option) {
+    if(!td) throw usage_error(command, "option '" + option + "' works with --method td only, not with " + method_name);
+  };
   const std::string acceptance = arguments.value("--acceptance").value_or(td ? "blend" : "strict");
   if(acceptance == "strict")
     options.acceptance = SMI::Acceptance::STRICT;
@@ -937,13 +941,11 @@ int run_smooth(const std::vector<std::string>& args)
   }
   else
     throw usage_error(command, "option '--acceptance' needs strict, relaxed, blend or search, got '" + acceptance + "'");
-  // The blend moves TD's candidate: the other methods have their own targets.
-  if(acceptance == "blend" && !td)
-    throw usage_error(command, "option '--acceptance blend' works with --method td only, not with " + method_name);
+  if(acceptance == "blend") td_only("--acceptance blend");
   if(const auto w = arguments.value("--centroid-blend"))
   {
     options.centroid_blend = parse_real(*w, "--centroid-blend", 0, 1, command);
-    if(!td) throw usage_error(command, "option '--centroid-blend' works with --method td only, not with " + method_name);
+    td_only("--centroid-blend");
   }
   if(const auto n = arguments.value("--step-halvings"))
     options.step_halvings = static_cast<unsigned int>(parse_integer(*n, "--step-halvings", 0, 64, command));
@@ -986,11 +988,12 @@ int run_smooth(const std::vector<std::string>& args)
       options.projection = SMI::Projection::INPUT_SURFACE;
     else
       throw usage_error(command, "option '--project' needs none, tangent, jet or input, got '" + *p + "'");
-    if(std::string(method->name) != "td")
-      throw usage_error(command, "option '--project' works with --method td only, not with " + std::string(method->name));
+    td_only("--project");
     if(options.projection == SMI::Projection::JET && !has_jet)
       throw usage_error(command, "this meshimprove was built without Eigen: '--project jet' is not available");
   }
+  // The summary and the report say where the candidates went (and how many fell back) when there was a projection.
+  const bool projection_reported = arguments.has("--project") || options.projection != SMI::Projection::NONE;
   const std::optional<std::string> report_path = arguments.value("--report"), png_path = arguments.value("--png");
 
   require_format(in, command);
@@ -1081,8 +1084,7 @@ int run_smooth(const std::vector<std::string>& args)
   if(report_path)
   {
     const Comparison comparison = compared(*input_soup, in, soup, out);
-    Smooth_run run{in, out, method->name, acceptance, options,
-                   arguments.has("--project") || options.projection != SMI::Projection::NONE, report};
+    Smooth_run run{in, out, method->name, acceptance, options, projection_reported, report};
     write_text_atomically(has_extension(*report_path, ".json") ? smooth_report_json(run, comparison)
                                                                 : smooth_report_text(run, comparison),
                           *report_path);
@@ -1179,7 +1181,7 @@ int run_smooth(const std::vector<std::string>& args)
     os << wrapped("td's defaults: " + defaults + "; --acceptance strict --project none gives the paper's TD", "  ",
                   "  ");
   }
-  if(arguments.has("--project") || options.projection != SMI::Projection::NONE)
+  if(projection_reported)
     os << "  projection " << projection_name(options.projection) << ": " << report.number_of_projection_fallbacks
        << " of " << report.number_of_free_vertices << " free vertices fell back (" << projection_fallback_meaning(options.projection)
        << ")\n";

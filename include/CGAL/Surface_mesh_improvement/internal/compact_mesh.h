@@ -351,10 +351,17 @@ public:
   }
 
   // The reference normals of the quality check (unit, by face index), once the
-  // engine has computed them; null without the check. A rule that needs the
-  // frame the check measures in (the tangent plane of a star, say) reads them here.
+  // engine has computed them; none without the check. star_normal() measures
+  // in their frame, so that a rule's tangent plane is the one the check uses.
   void set_reference_normals(const std::vector<Vec3>* normals) { reference_normals_ = normals; }
-  const std::vector<Vec3>* reference_normals() const { return reference_normals_; }
+  // The unit normal of the star of `slot`: its mean reference normal (robust
+  // to a folded face), or the direction of its vector area without them.
+  Vec3 star_normal(std::size_t slot) const
+  {
+    Vec3 n;
+    for(std::uint32_t f : star(slot)) n += reference_normals_ ? (*reference_normals_)[f] : vector_area_of(f);
+    return normalized(n);
+  }
 
   // Vector area (twice the area times the unit normal, for a planar face) of face `f` by index.
   Vec3 vector_area_of(std::uint32_t f) const

@@ -444,16 +444,6 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return strict || new_sum > old_sum;
   };
 
-  // The centroid of the edge neighbours of the vertex of `slot`, moved into the
-  // plane through `p` (the vertex's position) normal to the star's mean
-  // reference normal, so that it does not pull the vertex off the surface;
-  // false when the vertex has no edge neighbour.
-  auto tangential_centroid = [&](std::uint32_t slot, const Vec3& p, Vec3& target) {
-    Vec3 normal;
-    for(std::uint32_t f : cm.star(slot)) normal += reference[f];
-    return tangential_centroid_of(cm, slot, p, normalized(normal), target);
-  };
-
   // Visits one free vertex; returns +1 when it moved, -1 when it was refused, 0 otherwise.
   // `halved` and `bounded` count moves kept at a shortened step and candidates refused by the bounds.
   auto decide = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
@@ -582,9 +572,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     {
       // Untangling: the star holds an inverted or degenerate face and the rule's
       // candidate did not help it; the centroid of the edge neighbours often
-      // does. With `centroid_fallback` (issue 10) every refused vertex tries it.
+      // does. With `centroid_fallback` (issue 10) every refused vertex tries it,
+      // in the star's tangent plane so that it does not pull the vertex off the surface.
       Vec3 target;
-      if(tangential_centroid(slot, decision.old_position, target))
+      if(tangential_centroid_of(cm, slot, decision.old_position, cm.star_normal(slot), target))
       {
         onto_rule_surface(target);
         if(try_towards(target)) extend();

@@ -139,12 +139,9 @@ struct Trapezium_rule
     if(!trapezium_position(p0, Ring_points{mesh, mesh.ring(slot)}, candidate)) return false;
     if(centroid_blend > 0)
     {
-      // The tangent plane of the star: its mean reference normal, as for the
-      // engine's centroid fallback (robust to a folded face), else its vector area.
-      Vec3 normal, centroid;
-      const std::vector<Vec3>* reference = mesh.reference_normals();
-      for(std::uint32_t f : mesh.star(slot)) normal += reference ? (*reference)[f] : mesh.vector_area_of(f);
-      if(tangential_centroid_of(mesh, slot, p0, normalized(normal), centroid))
+      // In the star's tangent plane, as the engine's centroid fallback takes it.
+      Vec3 centroid;
+      if(tangential_centroid_of(mesh, slot, p0, mesh.star_normal(slot), centroid))
         candidate = candidate * (1 - centroid_blend) + centroid * centroid_blend;
     }
     return true;
