@@ -2615,6 +2615,19 @@ void run_quality(Context& ctx)
     search_name, "TD relaxed + centroid fallback + line search + input-surface projection",
     "TD relaxed + centroid fallback + line search + jet projection", "TD relaxed + centroid fallback + centroid blend 0.5",
     default_name, "TD relaxed + centroid fallback + line search + centroid blend 0.5"};
+  // What keeping the vertices on the start's facets costs in normal change:
+  // the blend's result without projection, its free vertices then put on the
+  // closest point of the start's faces in one step, against the peers.
+  const std::string blend_name = "TD relaxed + centroid fallback + centroid blend 0.5";
+  Table facets{"issue10_facet_cost",
+               "Issue 10: the normal change that staying on the start's facets costs (TD relaxed + centroid fallback + "
+               "centroid blend 0.5, same passes, then its free vertices snapped to the closest point of the start's faces)",
+               {"input", "without projection: mean normal change (deg) / mean distance (x 1e-3)",
+                "snapped afterwards: mean normal change (deg) / mean distance (x 1e-3) / gain share",
+                "added by the snap (deg)", "meshimprove's default (projected in every visit): mean normal change (deg)",
+                "peer inverting nothing with the smallest normal change: name, mean normal change (deg) / mean distance "
+                "(x 1e-3) / gain share"}, {}};
+  std::vector<std::string> facet_lag; // inputs where a peer turns the normals less than the default, and why
   std::ostringstream reading;
   std::vector<std::string> target_lowers, target_inverts, search_needed, border_bound;
   for(Input& in : inputs)
@@ -2754,6 +2767,46 @@ void run_quality(Context& ctx)
       summary.rows.back().push_back(ahead[0] + "; " + ahead[1] + "; " + (in.cubic ? ahead[2] : std::string("-")));
     }
 
+    {
+      std::size_t blend = methods.size(), chosen = methods.size(), calm = methods.size();
+      for(std::size_t i = 0; i < methods.size(); ++i)
+      {
+        if(!out[i].ran) continue;
+        if(methods[i].name == blend_name) blend = i;
+        if(methods[i].name == default_name) chosen = i;
+        if(methods[i].peer && out[i].turned == 0 && (calm == methods.size() || out[i].normal < out[calm].normal)) calm = i;
+      }
+      // A plane input has nothing to lose: every method keeps its normals.
+      if(blend < methods.size() && chosen < methods.size() && calm < methods.size() && out[blend].normal > 0)
+      {
+        Mesh snapped = out[blend].mesh;
+        {
+          const Projector onto_start(in.start);
+          for(auto v : snapped.vertices())
+            if(!snapped.is_border(v) && !in.held.count(v)) snapped.point(v) = onto_start.closest(snapped.point(v));
+        }
+        const SMI::Shape_change s = SMI::shape_change(in.start, snapped);
+        const double gain = SMI::quality_statistics(snapped, along(reference)).mean_quality - q0.mean_quality;
+        const double added = s.vertex_normal_degrees.mean - out[blend].normal;
+        auto share_of = [&](double g) {
+          return reference_gain > 0 ? fmt(100.0 * g / reference_gain, 0) + " %" : std::string("-");
+        };
+        facets.rows.push_back(
+          {in.name, fmt(out[blend].normal, 3) + " / " + fmt(1e3 * out[blend].distance, 4),
+           fmt(s.vertex_normal_degrees.mean, 3) + " / " + fmt(1e3 * s.relative_deviation.mean, 4) + " / " + share_of(gain),
+           (added >= 0 ? "+" : "") + fmt(added, 3), fmt(out[chosen].normal, 3),
+           methods[calm].name + ", " + fmt(out[calm].normal, 3) + " / " + fmt(1e3 * out[calm].distance, 4) + " / " +
+             share_of(out[calm].gain)});
+        const double lag = out[chosen].normal - out[calm].normal;
+        if(lag > 0)
+          facet_lag.push_back(in.name + ": the default turns the normals " + fmt(lag, 3) + " deg more than " +
+                              methods[calm].name + " (" +
+                              (out[calm].distance < 1e-12 ? std::string("on the facets")
+                                                          : "off the facets, mean distance " + fmt(1e3 * out[calm].distance, 4)) +
+                              "; gain share " + share(chosen) + " against " + share(calm) + "); the snap alone adds " + fmt(added, 3) + " deg to the blend's result, the other " +
+                              fmt(lag - added, 3) + " deg go with TD's moves");
+      }
+    }
     if(best_peer < methods.size() && reference_gain > 0)
     {
       const double target = 0.9 * reference_gain;
@@ -2956,6 +3009,16 @@ void run_quality(Context& ctx)
          << "per measure the best TD variant against the best peer:" << matched_reading.str()
          << " **Inputs where some TD variant is ahead of every peer on every measure at the same gain:** "
          << listed(matched_full) << "; **inputs where none is:** " << listed(matched_short) << ".\n\n";
+  ctx.table(facets);
+  ctx.md << "**What staying on the facets costs.** The default keeps every vertex on the start's faces (distance at "
+         << "rounding level, like BDS), because the input is the only surface it knows. A vertex normal is the normal "
+         << "of its ring polygon, so rings laid on a kinked facet surface tilt with its kinks: the table takes the blend's "
+         << "result without projection and puts its free vertices on the start's faces afterwards, in one step, which "
+         << "changes the quality little (gain share) and the normals by the column \"added by the snap\". Where a peer "
+         << "that inverts nothing turns the normals less than the default: " << listed(facet_lag)
+         << ". A peer off the facets pays for its normals in distance to the start; `--project none` (or `jet`) is the "
+         << "choice when the normals matter more than the facets (see also the shape at matched gain, where the "
+         << "projection is one of the variants).\n\n";
   ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to the line search and to "
          << "meshimprove's default:"
          << reading.str() << " TD's targets alone (TD without the check) lower the mean k on: " << listed(target_lowers)
