@@ -2412,6 +2412,82 @@ std::vector<double> face_k_along(const Mesh& m, const Reference_normals& r)
   return k;
 }
 
+// Issue 10's other two ideas, as position rules of the library's engine (its
+// internal run_smoother(), the loop every smoother of the package runs in):
+// TD with more than the single widest partner per neighbour, and TD with its
+// candidates p_0i averaged differently. Experiments of this driver only.
+enum class Td_variant
+{
+  two_widest_partners, // each p_i paired with its two widest partners: twice as many p_0i
+  each_pair_once,      // a pair that is each other's widest counted once, not twice
+  chord_weighted       // the mean of the p_0i weighted by the length of their chord
+};
+
+struct Td_variant_rule
+{
+  Td_variant variant;
+  double blend = 0;
+
+  template <class vertex_descriptor, class Compact>
+  bool operator()(vertex_descriptor v, const Compact& mesh, SMI::internal::Vec3& candidate) const
+  {
+    using SMI::internal::Vec3;
+    const auto ring = mesh.ring(mesh.slot_of(v));
+    const Vec3 p0 = mesh.position(v);
+    const std::size_t k = ring.size();
+    std::vector<Vec3> dir(k);
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const Vec3 d = mesh.point(ring[i]) - p0;
+      const double l = SMI::internal::length(d);
+      dir[i] = l > 0 ? d * (1.0 / l) : Vec3();
+    }
+    // The partners of each p_i: its widest (smallest cosine) and, for
+    // two_widest_partners, the next widest.
+    const std::size_t wanted = variant == Td_variant::two_widest_partners ? 2 : 1;
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      if(dir[i] == Vec3()) continue;
+      std::vector<std::pair<double, std::size_t>> by_cosine;
+      for(std::size_t j = 0; j < k; ++j)
+        if(j != i && dir[j] != Vec3()) by_cosine.push_back({SMI::internal::dot(dir[i], dir[j]), j});
+      std::sort(by_cosine.begin(), by_cosine.end());
+      for(std::size_t t = 0; t < (std::min)(wanted, by_cosine.size()); ++t) pairs.push_back({i, by_cosine[t].second});
+    }
+    if(variant == Td_variant::each_pair_once)
+    {
+      for(auto& pr : pairs)
+        if(pr.first > pr.second) std::swap(pr.first, pr.second);
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    }
+    Vec3 sum;
+    double weight = 0;
+    for(const auto& pr : pairs)
+    {
+      const Vec3 a = mesh.point(ring[pr.first]), b = mesh.point(ring[pr.second]);
+      const Vec3 chord = a - b;
+      const double chord_sq = SMI::internal::squared_length(chord);
+      if(!(chord_sq > 0)) continue;
+      const Vec3 p = p0 + chord * (SMI::internal::dot((a + b) * 0.5 - p0, chord) / chord_sq);
+      const double w = variant == Td_variant::chord_weighted ? std::sqrt(chord_sq) : 1.0;
+      sum += p * w;
+      weight += w;
+    }
+    if(!(weight > 0)) return false;
+    candidate = sum * (1.0 / weight);
+    if(blend > 0)
+    {
+      Vec3 centroid;
+      const std::size_t slot = mesh.slot_of(v);
+      if(SMI::internal::tangential_centroid_of(mesh, slot, p0, mesh.star_normal(slot), centroid))
+        candidate = candidate * (1 - blend) + centroid * blend;
+    }
+    return true;
+  }
+};
+
 void run_quality(Context& ctx)
 {
   const auto start_time = std::chrono::steady_clock::now();
@@ -2471,6 +2547,9 @@ void run_quality(Context& ctx)
     return CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(held)).number_of_iterations(passes);
   };
   const SMI::Acceptance relaxed = SMI::Acceptance::RELAXED;
+  // meshimprove's default with two widest partners per neighbour (issue 10's "more than one partner").
+  const std::string two_partner_default_name =
+    "TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection, two widest partners per neighbour";
   // `meshimprove smooth --acceptance search`: the line search.
   const std::string search_name = "TD relaxed + centroid fallback + line search (--acceptance search)";
   // `meshimprove smooth --method td` runs this one by default (--acceptance blend --project input).
@@ -2515,6 +2594,31 @@ void run_quality(Context& ctx)
      }},
     {"TD relaxed + centroid fallback", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(m, SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))));
+     }},
+    {"TD relaxed + centroid fallback, two widest partners per neighbour", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::internal::run_smoother(vertices(m), m, Td_variant_rule{Td_variant::two_widest_partners},
+                                          SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))), true);
+     }},
+    {two_partner_default_name, false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       auto vim = get(CGAL::vertex_index, m);
+       auto fim = get(CGAL::face_index, m);
+       const auto prepared = SMI::internal::projection_vertices(vertices(m), m, CGAL::make_boolean_property_map(h), vim);
+       const SMI::internal::Input_surface_projection_rule<Td_variant_rule, decltype(vim)> rule(
+         Td_variant_rule{Td_variant::two_widest_partners, 0.5}, m, get(CGAL::vertex_point, m), vim, fim, prepared, false);
+       return SMI::internal::run_smoother(vertices(m), m, rule,
+                                          SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))), true);
+     }},
+    {"TD relaxed + centroid fallback, each widest pair once", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::internal::run_smoother(vertices(m), m, Td_variant_rule{Td_variant::each_pair_once},
+                                          SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))), true);
+     }},
+    {"TD relaxed + centroid fallback, candidates weighted by chord length", false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::internal::run_smoother(vertices(m), m, Td_variant_rule{Td_variant::chord_weighted},
+                                          SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))), true);
      }},
     {"TD relaxed + centroid fallback + step halvings", false, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(
@@ -2628,6 +2732,13 @@ void run_quality(Context& ctx)
                 "peer inverting nothing with the smallest normal change: name, mean normal change (deg) / mean distance "
                 "(x 1e-3) / gain share"}, {}};
   std::vector<std::string> facet_lag; // inputs where a peer turns the normals less than the default, and why
+  // Issue 10's ideas on TD's own targets: more partners, other averages of the p_0i.
+  const std::string plain_name = "TD relaxed + centroid fallback";
+  const std::vector<std::string> target_variants = {
+    "TD relaxed + centroid fallback, two widest partners per neighbour",
+    "TD relaxed + centroid fallback, each widest pair once",
+    "TD relaxed + centroid fallback, candidates weighted by chord length"};
+  std::ostringstream variants_reading;
   std::ostringstream reading;
   std::vector<std::string> target_lowers, target_inverts, search_needed, border_bound;
   for(Input& in : inputs)
@@ -2805,6 +2916,31 @@ void run_quality(Context& ctx)
                                                           : "off the facets, mean distance " + fmt(1e3 * out[calm].distance, 4)) +
                               "; gain share " + share(chosen) + " against " + share(calm) + "); the snap alone adds " + fmt(added, 3) + " deg to the blend's result, the other " +
                               fmt(lag - added, 3) + " deg go with TD's moves");
+      }
+    }
+    {
+      auto index_of = [&](const std::string& name) {
+        for(std::size_t i = 0; i < methods.size(); ++i)
+          if(methods[i].name == name && out[i].ran) return i;
+        return methods.size();
+      };
+      const std::size_t plain = index_of(plain_name);
+      if(plain < methods.size())
+      {
+        variants_reading << " " << in.name << ": " << plain_name << " gain " << fmt(out[plain].gain, 4) << ", normal change "
+                         << fmt(out[plain].normal, 3) << " deg";
+        for(const std::string& name : target_variants)
+        {
+          const std::size_t i = index_of(name);
+          if(i == methods.size()) continue;
+          variants_reading << "; " << name.substr(plain_name.size() + 2) << " " << fmt(out[i].gain, 4) << ", "
+                           << fmt(out[i].normal, 3) << " deg";
+        }
+        const std::size_t chosen = index_of(default_name), two = index_of(two_partner_default_name);
+        if(chosen < methods.size() && two < methods.size())
+          variants_reading << " meshimprove's default " << fmt(out[chosen].gain, 4) << ", " << fmt(out[chosen].normal, 3)
+                           << " deg, with two widest partners " << fmt(out[two].gain, 4) << ", " << fmt(out[two].normal, 3)
+                           << " deg;";
       }
     }
     if(best_peer < methods.size() && reference_gain > 0)
@@ -3019,6 +3155,16 @@ void run_quality(Context& ctx)
          << ". A peer off the facets pays for its normals in distance to the start; `--project none` (or `jet`) is the "
          << "choice when the normals matter more than the facets (see also the shape at matched gain, where the "
          << "projection is one of the variants).\n\n";
+  ctx.md << "**TD's targets: more partners, other averages.** Issue 10 also asked how the candidates p_0i are averaged "
+         << "and whether more than the single widest partner helps. Three rules of this driver, run in the library's "
+         << "engine with the relaxed rule and the centroid fallback: each neighbour paired with its two widest partners "
+         << "(twice as many p_0i), a pair that is each other's widest counted once (the paper's mean counts it twice), "
+         << "and the mean of the p_0i weighted by their chord's length. Gain in mean k and mean normal change, against "
+         << "the same engine with the paper's targets:" << variants_reading.str()
+         << " (all rows in the tables above). Two partners raise the gain on the plane terrain, where the widest "
+         << "partner of a vertex between two contour lines is its neighbour along the same line, and on the fandisk; on "
+         << "the other inputs the mean of the paper's pairs does as well or better, and with the default's blend and "
+         << "projection the difference shrinks further: the default keeps the paper's single partner.\n\n";
   ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to the line search and to "
          << "meshimprove's default:"
          << reading.str() << " TD's targets alone (TD without the check) lower the mean k on: " << listed(target_lowers)
