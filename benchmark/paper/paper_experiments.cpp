@@ -2726,11 +2726,12 @@ void run_quality(Context& ctx)
   Table facets{"issue10_facet_cost",
                "Issue 10: the normal change that staying on the start's facets costs (TD relaxed + centroid fallback + "
                "centroid blend 0.5, same passes, then its free vertices snapped to the closest point of the start's faces)",
-               {"input", "without projection: mean normal change (deg) / mean distance (x 1e-3)",
-                "snapped afterwards: mean normal change (deg) / mean distance (x 1e-3) / gain share",
-                "added by the snap (deg)", "meshimprove's default (projected in every visit): mean normal change (deg)",
+               {"input", "without projection: mean normal change (deg) / mean distance (x 1e-3) / volume change (%)",
+                "snapped afterwards: mean normal change (deg) / mean distance (x 1e-3) / volume change (%) / gain share",
+                "added by the snap (deg)",
+                "meshimprove's default (projected in every visit): mean normal change (deg) / volume change (%)",
                 "peer inverting nothing with the smallest normal change: name, mean normal change (deg) / mean distance "
-                "(x 1e-3) / gain share"}, {}};
+                "(x 1e-3) / volume change (%) / gain share"}, {}};
   std::vector<std::string> facet_lag; // inputs where a peer turns the normals less than the default, and why
   // Issue 10's ideas on TD's own targets: more partners, other averages of the p_0i.
   const std::string plain_name = "TD relaxed + centroid fallback";
@@ -2759,7 +2760,7 @@ void run_quality(Context& ctx)
       bool ran = false;
       double gain = 0;
       std::size_t turned = 0;
-      double distance = 0, normal = 0, e_aver = 0;
+      double distance = 0, normal = 0, volume = 0, e_aver = 0;
       std::vector<std::string> cells;
       SMI::Improvement_report report;
       Mesh mesh;
@@ -2784,6 +2785,7 @@ void run_quality(Context& ctx)
       const SMI::Shape_change s = SMI::shape_change(in.start, m);
       out[i].distance = s.relative_deviation.mean;
       out[i].normal = s.vertex_normal_degrees.mean;
+      out[i].volume = s.volume_change_percent;
       if(in.cubic) out[i].e_aver = cubic_errors(m, surface)[9];
       out[i].cells = {fmt(q.mean_quality, 4) + " (" + (out[i].gain >= 0 ? "+" : "") + fmt(out[i].gain, 4) + ")", "",
                       fmt(q.min_quality, 3), std::to_string(q.inverted_faces), std::to_string(out[i].turned),
@@ -2902,12 +2904,16 @@ void run_quality(Context& ctx)
         auto share_of = [&](double g) {
           return reference_gain > 0 ? fmt(100.0 * g / reference_gain, 0) + " %" : std::string("-");
         };
+        // A volume means something for a closed mesh only.
+        const bool closed = CGAL::is_closed(in.start);
+        auto volume = [&](double percent) { return closed ? fmt(percent, 4) : std::string("-"); };
         facets.rows.push_back(
-          {in.name, fmt(out[blend].normal, 3) + " / " + fmt(1e3 * out[blend].distance, 4),
-           fmt(s.vertex_normal_degrees.mean, 3) + " / " + fmt(1e3 * s.relative_deviation.mean, 4) + " / " + share_of(gain),
-           (added >= 0 ? "+" : "") + fmt(added, 3), fmt(out[chosen].normal, 3),
+          {in.name, fmt(out[blend].normal, 3) + " / " + fmt(1e3 * out[blend].distance, 4) + " / " + volume(out[blend].volume),
+           fmt(s.vertex_normal_degrees.mean, 3) + " / " + fmt(1e3 * s.relative_deviation.mean, 4) + " / " +
+             volume(s.volume_change_percent) + " / " + share_of(gain),
+           (added >= 0 ? "+" : "") + fmt(added, 3), fmt(out[chosen].normal, 3) + " / " + volume(out[chosen].volume),
            methods[calm].name + ", " + fmt(out[calm].normal, 3) + " / " + fmt(1e3 * out[calm].distance, 4) + " / " +
-             share_of(out[calm].gain)});
+             volume(out[calm].volume) + " / " + share_of(out[calm].gain)});
         const double lag = out[chosen].normal - out[calm].normal;
         if(lag > 0)
           facet_lag.push_back(in.name + ": the default turns the normals " + fmt(lag, 3) + " deg more than " +
@@ -3150,7 +3156,8 @@ void run_quality(Context& ctx)
          << "rounding level, like BDS), because the input is the only surface it knows. A vertex normal is the normal "
          << "of its ring polygon, so rings laid on a kinked facet surface tilt with its kinks: the table takes the blend's "
          << "result without projection and puts its free vertices on the start's faces afterwards, in one step, which "
-         << "changes the quality little (gain share) and the normals by the column \"added by the snap\". Where a peer "
+         << "changes the quality little (gain share) and the normals by the column \"added by the snap\"; on a closed mesh "
+         << "it also shrinks the volume, since the facets lie inside the convex parts of the surface they sample. Where a peer "
          << "that inverts nothing turns the normals less than the default: " << listed(facet_lag)
          << ". A peer off the facets pays for its normals in distance to the start; `--project none` (or `jet`) is the "
          << "choice when the normals matter more than the facets (see also the shape at matched gain, where the "
