@@ -130,12 +130,41 @@ public:
   struct Free_vertex_records
   {
     Index_rows ring, star;
-    std::vector<std::uint8_t> joined_by_edge;  // per ring entry
+    // Per ring entry; empty while every ring entry so far is joined by an edge
+    // (a triangle mesh), since then it would hold only ones (issue 6: memory).
+    std::vector<std::uint8_t> joined_by_edge;
     std::vector<Local_corners> star_corner;    // per star entry
     std::vector<std::uint8_t> has_local_star;  // per slot: false when a star face or the ring is too large for places
     std::vector<vertex_descriptor> free_vertex;
     std::vector<std::uint32_t> free_index;
+    // Per slot; empty while no vertex so far slides on a curve, for the same reason.
     std::vector<std::array<std::uint32_t, 2>> curve;
+
+    bool joined(std::size_t entry) const { return joined_by_edge.empty() || joined_by_edge[entry] != 0; }
+    // Records a new ring entry (the last of ring.values) and whether it is joined by an edge.
+    void push_joined(bool edge)
+    {
+      if(!joined_by_edge.empty())
+        joined_by_edge.push_back(edge);
+      else if(!edge)
+      {
+        joined_by_edge.assign(ring.values.size(), 1);
+        joined_by_edge.back() = 0;
+      }
+    }
+    std::array<std::uint32_t, 2> curve_of(std::size_t slot) const
+    {
+      return curve.empty() ? std::array<std::uint32_t, 2>{no_slot, no_slot} : curve[slot];
+    }
+    void set_curve(std::size_t slot, std::uint32_t a, std::uint32_t b)
+    {
+      if(curve.empty())
+      {
+        if(a == no_slot) return;
+        curve.assign(free_vertex.size(), {no_slot, no_slot});
+      }
+      curve[slot] = {a, b};
+    }
 
     // Room for about `free_vertices` vertices with `ring_entries` ring (and star) entries in all.
     void reserve(std::size_t free_vertices, std::size_t ring_entries)
@@ -144,11 +173,9 @@ public:
       star.start.reserve(free_vertices + 1);
       ring.values.reserve(ring_entries);
       star.values.reserve(ring_entries);
-      joined_by_edge.reserve(ring_entries);
       star_corner.reserve(ring_entries);
       free_vertex.reserve(free_vertices);
       free_index.reserve(free_vertices);
-      curve.reserve(free_vertices);
       has_local_star.reserve(free_vertices);
     }
 
@@ -167,7 +194,7 @@ public:
     {
       const std::size_t slot = free_vertex.size() - 1;
       ring.values.resize(ring.start[slot]);
-      joined_by_edge.resize(ring.start[slot]);
+      if(!joined_by_edge.empty()) joined_by_edge.resize(ring.start[slot]);
       ring.start.pop_back();
       star.values.resize(star.start[slot]);
       star_corner.resize(star.start[slot]);
@@ -175,12 +202,26 @@ public:
       has_local_star.pop_back();
       free_vertex.pop_back();
       free_index.pop_back();
-      curve.pop_back();
+      if(!curve.empty()) curve.pop_back();
     }
 
     // Appends the rows of `more` after these.
     void append(const Free_vertex_records& more)
     {
+      // The lazy arrays are made whole on both sides when either holds one.
+      if(joined_by_edge.empty() != more.joined_by_edge.empty())
+      {
+        if(joined_by_edge.empty()) joined_by_edge.assign(ring.values.size(), 1);
+        else joined_by_edge.insert(joined_by_edge.end(), more.ring.values.size(), std::uint8_t(1));
+      }
+      else
+        joined_by_edge.insert(joined_by_edge.end(), more.joined_by_edge.begin(), more.joined_by_edge.end());
+      if(curve.empty() != more.curve.empty())
+      {
+        if(curve.empty()) curve.assign(free_vertex.size(), {no_slot, no_slot});
+        else curve.insert(curve.end(), more.free_vertex.size(), {no_slot, no_slot});
+      }
+      if(!more.curve.empty()) curve.insert(curve.end(), more.curve.begin(), more.curve.end());
       const auto join_rows = [](Index_rows& to, const Index_rows& from) {
         const std::uint32_t offset = std::uint32_t(to.values.size());
         to.values.insert(to.values.end(), from.values.begin(), from.values.end());
@@ -189,12 +230,10 @@ public:
       join_rows(ring, more.ring);
       join_rows(star, more.star);
       const auto join = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
-      join(joined_by_edge, more.joined_by_edge);
       join(star_corner, more.star_corner);
       join(has_local_star, more.has_local_star);
       join(free_vertex, more.free_vertex);
       join(free_index, more.free_index);
-      join(curve, more.curve);
     }
   };
 
@@ -207,7 +246,7 @@ public:
   {
     Vertex_kind kind;
     const std::size_t slot = add_and_classify(v, [](halfedge_descriptor) { return false; }, kind);
-    r_.curve[slot] = {curve_a, curve_b};
+    r_.set_curve(slot, curve_a, curve_b);
     return slot;
   }
 
@@ -248,7 +287,11 @@ public:
       for(std::size_t i = first; i < last; ++i)
       {
         record(r, candidates[i], is_curve_edge, kind);
-        if(!keep(candidates[i], kind, r.curve.back())) r.drop_last();
+        std::array<std::uint32_t, 2> curve{no_slot, no_slot};
+        if(!keep(candidates[i], kind, curve))
+          r.drop_last();
+        else
+          r.set_curve(r.free_vertex.size() - 1, curve[0], curve[1]);
       }
     };
     const std::size_t n = candidates.size();
@@ -293,7 +336,7 @@ public:
   }
 
   // Makes the vertex of `slot` slide along the curve through vertex indices `a` and `b`.
-  void set_curve(std::size_t slot, std::uint32_t a, std::uint32_t b) { r_.curve[slot] = {a, b}; }
+  void set_curve(std::size_t slot, std::uint32_t a, std::uint32_t b) { r_.set_curve(slot, a, b); }
 
   // Room for about `free_vertices` free vertices with `ring_entries` ring (and star) entries in all.
   void reserve(std::size_t free_vertices, std::size_t ring_entries) { r_.reserve(free_vertices, ring_entries); }
@@ -306,15 +349,15 @@ public:
   std::uint32_t slot_of_index(std::uint32_t i) const { return slot_of_index_.empty() ? no_slot : slot_of_index_[i]; }
 
   // The two curve neighbours (vertex indices) of a sliding vertex; `no_slot` for a surface vertex.
-  std::array<std::uint32_t, 2> curve(std::size_t slot) const { return r_.curve[slot]; }
-  bool on_curve(std::size_t slot) const { return r_.curve[slot][0] != no_slot; }
+  std::array<std::uint32_t, 2> curve(std::size_t slot) const { return r_.curve_of(slot); }
+  bool on_curve(std::size_t slot) const { return r_.curve_of(slot)[0] != no_slot; }
 
   // --- the fast API, by indices ---
   std::size_t number_of_free_vertices() const { return r_.free_vertex.size(); }
   vertex_descriptor free_vertex(std::size_t slot) const { return r_.free_vertex[slot]; }
   std::uint32_t free_index(std::size_t slot) const { return r_.free_index[slot]; }
   Index_span ring(std::size_t slot) const { return r_.ring.row(slot); }
-  bool joined_by_edge(std::size_t slot, std::size_t k) const { return r_.joined_by_edge[r_.ring.start[slot] + k] != 0; }
+  bool joined_by_edge(std::size_t slot, std::size_t k) const { return r_.joined(r_.ring.start[slot] + k); }
   Index_span star(std::size_t slot) const { return r_.star.row(slot); }
   Index_span corners_of(std::uint32_t f) const
   {
@@ -428,7 +471,6 @@ private:
   void record(Free_vertex_records& r, vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind) const
   {
     kind = Vertex_kind();
-    r.curve.push_back({no_slot, no_slot});
     const std::uint32_t self = std::uint32_t(get(vim_, v));
     const std::size_t first = r.ring.values.size();
     bool local = true;
@@ -468,10 +510,12 @@ private:
           if(known == r.ring.values.end())
           {
             r.ring.values.push_back(w);
-            r.joined_by_edge.push_back(edge);
+            r.push_joined(edge);
           }
           else if(edge) // a diagonal of one quad can be an edge of another face
-            r.joined_by_edge[std::size_t(known - r.ring.values.begin())] = 1;
+          {
+            if(!r.joined_by_edge.empty()) r.joined_by_edge[std::size_t(known - r.ring.values.begin())] = 1;
+          }
         }
         if(place >= no_local_corner) local = false;
         if(i < lc.size() && local) lc[i] = std::uint8_t(place);
@@ -483,6 +527,7 @@ private:
     r.has_local_star.push_back(local);
     r.free_vertex.push_back(v);
     r.free_index.push_back(self);
+    if(!r.curve.empty()) r.curve.push_back({no_slot, no_slot});
   }
 
   Free_vertex_records r_;
