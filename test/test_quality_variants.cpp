@@ -1,11 +1,13 @@
 // Issue 10: the variants of TD that let more good moves through (centroid
 // fallback for every refused vertex, line search along the TD direction, with
-// either acceptance rule, the candidate blended with the centroid) never turn a sound face over, leave the paper's
+// either acceptance rule, the candidate blended with the centroid, two widest
+// partners per neighbour) never turn a sound face over, leave the paper's
 // behaviour unchanged when off, and gain more mean quality than plain TD on a
 // plane mesh of contour lines (the paper's Section 5.1 situation).
 #include "test_support.h"
 
 #include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Random.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <CGAL/Surface_mesh_improvement/generators.h>
@@ -107,6 +109,14 @@ std::vector<std::pair<std::string, Variant>> variants()
        return SMI::trapezium_drawing(
          m, SMI::parameters::acceptance_rule(
               relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::centroid_blend(0.5, params::number_of_iterations(p)))));
+     }},
+    {"relaxed + centroid fallback + two widest partners", [=](Mesh& m, unsigned p) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::widest_partners(2u, params::number_of_iterations(p)))));
+     }},
+    {"two widest partners", [](Mesh& m, unsigned p) {
+       return SMI::trapezium_drawing(m, SMI::parameters::widest_partners(2u, params::number_of_iterations(p)));
      }}};
 }
 
@@ -184,7 +194,8 @@ TEST(QualityVariants, OffMeansThePapersRule)
   SMI::trapezium_drawing(paper, params::number_of_iterations(4));
   SMI::trapezium_drawing(
     off, SMI::parameters::centroid_fallback(
-           false, SMI::parameters::step_extensions(0u, SMI::parameters::centroid_blend(0.0, params::number_of_iterations(4)))));
+           false, SMI::parameters::step_extensions(
+                    0u, SMI::parameters::centroid_blend(0.0, SMI::parameters::widest_partners(1u, params::number_of_iterations(4))))));
   EXPECT_EQ(positions(paper), positions(off));
   // and each variant, on, does something else
   for(const auto& v : variants())
@@ -286,6 +297,90 @@ TEST(QualityVariants, CentroidBlendOutsideTheUnitIntervalIsRefused)
     EXPECT_THROW(SMI::trapezium_drawing(m, SMI::parameters::centroid_blend(blend, params::number_of_iterations(2))),
                  std::invalid_argument)
       << blend;
+    EXPECT_EQ(positions(m), positions(start)) << "nothing moves before the parameters are checked";
+  }
+}
+
+// widest_partners(2): TD's position is the mean of the p_0i of every neighbour
+// with its widest and its second widest partner, checked against a brute-force
+// reading of that definition on random rings (ties have probability zero).
+TEST(QualityVariants, TwoWidestPartnersAverageBothPartnersCandidates)
+{
+  using SMI::internal::Vec3;
+  CGAL::Random random(20261215);
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    const std::size_t k = 3 + std::size_t(random.get_int(0, 8));
+    const Vec3 p0(random.get_double(-0.1, 0.1), random.get_double(-0.1, 0.1), random.get_double(-0.05, 0.05));
+    std::vector<Vec3> ring;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const double t = 2 * M_PI * (double(i) + random.get_double(-0.3, 0.3)) / double(k);
+      const double r = random.get_double(0.5, 1.5);
+      ring.push_back(Vec3(r * std::cos(t), r * std::sin(t), random.get_double(-0.2, 0.2)));
+    }
+    Vec3 expected;
+    std::size_t count = 0;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      std::vector<std::pair<double, std::size_t>> by_angle; // widest first
+      for(std::size_t j = 0; j < k; ++j)
+        if(j != i)
+          by_angle.push_back({-std::acos(std::max(-1., std::min(1., SMI::internal::dot(SMI::internal::normalized(ring[i] - p0),
+                                                                                      SMI::internal::normalized(ring[j] - p0))))),
+                              j});
+      std::sort(by_angle.begin(), by_angle.end());
+      for(std::size_t t = 0; t < 2; ++t)
+      {
+        // The point of the line through p0 parallel to p_i p_j that is as far from p_i as from p_j.
+        const Vec3 a = ring[i], b = ring[by_angle[t].second];
+        const Vec3 u = SMI::internal::normalized(a - b);
+        expected += p0 + u * SMI::internal::dot((a + b) * 0.5 - p0, u);
+        ++count;
+      }
+    }
+    expected = expected * (1.0 / double(count));
+    Vec3 one, two;
+    ASSERT_TRUE(SMI::internal::trapezium_position(p0, ring, one, 1));
+    ASSERT_TRUE(SMI::internal::trapezium_position(p0, ring, two, 2));
+    EXPECT_LT(SMI::internal::length(two - expected), 1e-9) << "trial " << trial;
+    if(k > 3) EXPECT_GT(SMI::internal::length(two - one), 1e-9) << "trial " << trial << ": the second partner changes the mean";
+  }
+}
+
+// On the contour plane the widest partner of a vertex is often its neighbour
+// along the same line: the second partner pulls across the row of thin faces.
+TEST(QualityVariants, TwoWidestPartnersGainMoreOnAContourPlane)
+{
+  for(double wave : {0.0, 0.02})
+  {
+    const Mesh start = contour_plane(wave);
+    const auto normals = reference_normals(start);
+    const auto run = [&](unsigned partners) {
+      Mesh m = start;
+      SMI::trapezium_drawing(m, SMI::parameters::acceptance_rule(
+                                  SMI::Acceptance::RELAXED,
+                                  SMI::parameters::centroid_fallback(
+                                    true, SMI::parameters::widest_partners(partners, params::number_of_iterations(10)))));
+      EXPECT_EQ(turned_over(start, m, normals), 0u) << partners;
+      return mean_k(m) - mean_k(start);
+    };
+    const double one = run(1), two = run(2);
+    std::cout << "wave " << wave << ": gain with one partner " << one << ", with two " << two << std::endl;
+    EXPECT_GT(two, one) << "wave " << wave;
+  }
+}
+
+TEST(QualityVariants, WidestPartnersOtherThanOneOrTwoIsRefused)
+{
+  Mesh start;
+  SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.2, 7, start);
+  for(unsigned partners : {0u, 3u})
+  {
+    Mesh m = start;
+    EXPECT_THROW(SMI::trapezium_drawing(m, SMI::parameters::widest_partners(partners, params::number_of_iterations(2))),
+                 std::invalid_argument)
+      << partners;
     EXPECT_EQ(positions(m), positions(start)) << "nothing moves before the parameters are checked";
   }
 }

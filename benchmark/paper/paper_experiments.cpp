@@ -2412,13 +2412,12 @@ std::vector<double> face_k_along(const Mesh& m, const Reference_normals& r)
   return k;
 }
 
-// Issue 10's other two ideas, as position rules of the library's engine (its
-// internal run_smoother(), the loop every smoother of the package runs in):
-// TD with more than the single widest partner per neighbour, and TD with its
-// candidates p_0i averaged differently. Experiments of this driver only.
+// Issue 10's idea of averaging TD's candidates p_0i differently, as position
+// rules of the library's engine (its internal run_smoother(), the loop every
+// smoother of the package runs in). Experiments of this driver only; the other
+// idea, more than the single widest partner, is the library's widest_partners().
 enum class Td_variant
 {
-  two_widest_partners, // each p_i paired with its two widest partners: twice as many p_0i
   each_pair_once,      // a pair that is each other's widest counted once, not twice
   chord_weighted       // the mean of the p_0i weighted by the length of their chord
 };
@@ -2426,7 +2425,6 @@ enum class Td_variant
 struct Td_variant_rule
 {
   Td_variant variant;
-  double blend = 0;
 
   template <class vertex_descriptor, class Compact>
   bool operator()(vertex_descriptor v, const Compact& mesh, SMI::internal::Vec3& candidate) const
@@ -2442,9 +2440,8 @@ struct Td_variant_rule
       const double l = SMI::internal::length(d);
       dir[i] = l > 0 ? d * (1.0 / l) : Vec3();
     }
-    // The partners of each p_i: its widest (smallest cosine) and, for
-    // two_widest_partners, the next widest.
-    const std::size_t wanted = variant == Td_variant::two_widest_partners ? 2 : 1;
+    // The partner of each p_i: its widest (smallest cosine).
+    const std::size_t wanted = 1;
     std::vector<std::pair<std::size_t, std::size_t>> pairs;
     for(std::size_t i = 0; i < k; ++i)
     {
@@ -2477,13 +2474,6 @@ struct Td_variant_rule
     }
     if(!(weight > 0)) return false;
     candidate = sum * (1.0 / weight);
-    if(blend > 0)
-    {
-      Vec3 centroid;
-      const std::size_t slot = mesh.slot_of(v);
-      if(SMI::internal::tangential_centroid_of(mesh, slot, p0, mesh.star_normal(slot), centroid))
-        candidate = candidate * (1 - blend) + centroid * blend;
-    }
     return true;
   }
 };
@@ -2550,6 +2540,7 @@ void run_quality(Context& ctx)
   // meshimprove's default with two widest partners per neighbour (issue 10's "more than one partner").
   const std::string two_partner_default_name =
     "TD relaxed + centroid fallback + centroid blend 0.5 + input-surface projection, two widest partners per neighbour";
+  const std::string two_partner_blend_name = "TD relaxed + centroid fallback + centroid blend 0.5, two widest partners per neighbour";
   // `meshimprove smooth --acceptance search`: the line search.
   const std::string search_name = "TD relaxed + centroid fallback + line search (--acceptance search)";
   // `meshimprove smooth --method td` runs this one by default (--acceptance blend --project input).
@@ -2597,18 +2588,24 @@ void run_quality(Context& ctx)
      }},
     {"TD relaxed + centroid fallback, two widest partners per neighbour", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::internal::run_smoother(vertices(m), m, Td_variant_rule{Td_variant::two_widest_partners},
-                                          SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))), true);
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::widest_partners(2u, np_of(p, h)))));
+     }},
+    {two_partner_blend_name, false, false,
+     [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::centroid_blend(0.5, SMI::parameters::widest_partners(2u, np_of(p, h))))));
      }},
     {two_partner_default_name, false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       auto vim = get(CGAL::vertex_index, m);
-       auto fim = get(CGAL::face_index, m);
-       const auto prepared = SMI::internal::projection_vertices(vertices(m), m, CGAL::make_boolean_property_map(h), vim);
-       const SMI::internal::Input_surface_projection_rule<Td_variant_rule, decltype(vim)> rule(
-         Td_variant_rule{Td_variant::two_widest_partners, 0.5}, m, get(CGAL::vertex_point, m), vim, fim, prepared, false);
-       return SMI::internal::run_smoother(vertices(m), m, rule,
-                                          SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, np_of(p, h))), true);
+       return SMI::trapezium_drawing(
+         m, SMI::parameters::acceptance_rule(
+              relaxed, SMI::parameters::centroid_fallback(
+                         true, SMI::parameters::centroid_blend(
+                                 0.5, SMI::parameters::widest_partners(
+                                        2u, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h)))))));
      }},
     {"TD relaxed + centroid fallback, each widest pair once", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
@@ -2718,7 +2715,8 @@ void run_quality(Context& ctx)
     "TD (paper: strict)", "TD relaxed + centroid fallback", "TD relaxed + centroid fallback + input-surface projection",
     search_name, "TD relaxed + centroid fallback + line search + input-surface projection",
     "TD relaxed + centroid fallback + line search + jet projection", "TD relaxed + centroid fallback + centroid blend 0.5",
-    default_name, "TD relaxed + centroid fallback + line search + centroid blend 0.5"};
+    default_name, "TD relaxed + centroid fallback + line search + centroid blend 0.5", two_partner_blend_name,
+    two_partner_default_name};
   // What keeping the vertices on the start's facets costs in normal change:
   // the blend's result without projection, its free vertices then put on the
   // closest point of the start's faces in one step, against the peers.
@@ -3163,15 +3161,17 @@ void run_quality(Context& ctx)
          << "choice when the normals matter more than the facets (see also the shape at matched gain, where the "
          << "projection is one of the variants).\n\n";
   ctx.md << "**TD's targets: more partners, other averages.** Issue 10 also asked how the candidates p_0i are averaged "
-         << "and whether more than the single widest partner helps. Three rules of this driver, run in the library's "
-         << "engine with the relaxed rule and the centroid fallback: each neighbour paired with its two widest partners "
-         << "(twice as many p_0i), a pair that is each other's widest counted once (the paper's mean counts it twice), "
-         << "and the mean of the p_0i weighted by their chord's length. Gain in mean k and mean normal change, against "
+         << "and whether more than the single widest partner helps. With the relaxed rule and the centroid fallback: "
+         << "each neighbour paired with its two widest partners (twice as many p_0i; the library's "
+         << "`widest_partners(2)`), and two rules of this driver run in the library's engine, a pair that is each "
+         << "other's widest counted once (the paper's mean counts it twice) and the mean of the p_0i weighted by their "
+         << "chord's length. Gain in mean k and mean normal change, against "
          << "the same engine with the paper's targets:" << variants_reading.str()
          << " (all rows in the tables above). Two partners raise the gain on the plane terrain, where the widest "
          << "partner of a vertex between two contour lines is its neighbour along the same line, and on the fandisk; on "
          << "the other inputs the mean of the paper's pairs does as well or better, and with the default's blend and "
-         << "projection the difference shrinks further: the default keeps the paper's single partner.\n\n";
+         << "projection the difference shrinks further: the default keeps the paper's single partner. In the shape at "
+         << "matched gain (above), the blend with two partners is one of the variants compared.\n\n";
   ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to the line search and to "
          << "meshimprove's default:"
          << reading.str() << " TD's targets alone (TD without the check) lower the mean k on: " << listed(target_lowers)

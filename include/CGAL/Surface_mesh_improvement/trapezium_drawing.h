@@ -199,6 +199,18 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamExtra{The blended candidate is judged like any candidate. Throws `std::invalid_argument` when `w`
  *                     is outside [0, 1].}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{widest_partners}
+ *     \cgalParamDescription{(package parameter) with how many partners each neighbour `p_i` of a surface vertex makes a
+ *                           candidate `p_0i`: `1`, the paper's rule (the neighbour making the widest angle with `p_i`),
+ *                           or `2` (also the second widest), TD's position then being the mean of twice as many
+ *                           `p_0i`. On the plane contour terrain of `benchmark/paper/RESULTS.md` (issue 10) the second
+ *                           partner raised the gain in mean quality by 44 % with the relaxed rule and the centroid
+ *                           fallback, and with `centroid_blend(0.5)` it turned the normals least of all methods on
+ *                           `armadillo.off` at matched gain; elsewhere it changed the gain by a few percent either way.}
+ *     \cgalParamType{unsigned int}
+ *     \cgalParamDefault{`1` (the paper's TD)}
+ *     \cgalParamExtra{Throws `std::invalid_argument` for any other value than 1 or 2.}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{maximum_deviation}
  *     \cgalParamDescription{(package parameters `maximum_deviation`, `maximum_relative_deviation`) a bound on the
  *                           distance of every vertex to the input surface, absolute or relative to the bounding-box
@@ -318,7 +330,7 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *
  * @throws std::invalid_argument when the quality check is on and a face around a
  *         free vertex is neither a triangle nor a quadrilateral, or when `projection` is
- *         `Projection::JET` without Eigen, or when `centroid_blend` is outside [0, 1]; the mesh
+ *         `Projection::JET` without Eigen, when `centroid_blend` is outside [0, 1] or `widest_partners` is not 1 or 2; the mesh
  *         is then left untouched.
  *
  * @pre `pmesh` is a valid face graph.
@@ -335,6 +347,10 @@ Improvement_report trapezium_drawing(const VertexRange& vertices, PolygonMesh& p
   if(!(td.centroid_blend >= 0 && td.centroid_blend <= 1))
     throw std::invalid_argument("Surface_mesh_improvement: centroid_blend must lie in [0, 1], not " +
                                 std::to_string(td.centroid_blend));
+  td.widest_partners = parameters::choose_parameter(parameters::get_parameter(np, internal_np::widest_partners_t()), 1u);
+  if(td.widest_partners != 1 && td.widest_partners != 2)
+    throw std::invalid_argument("Surface_mesh_improvement: widest_partners must be 1 or 2, not " +
+                                std::to_string(td.widest_partners));
   if(projection != Projection::NONE)
     return internal::trapezium_drawing_with_projection<ConcurrencyTag>(vertices, pmesh, projection, td, np);
   return internal::run_smoother<ConcurrencyTag>(vertices, pmesh, td, np, /*safety_by_default=*/true);

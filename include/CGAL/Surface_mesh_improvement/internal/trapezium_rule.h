@@ -29,9 +29,13 @@ namespace internal {
 // length; this is its geometric definition.) The result is the mean of the p_0i.
 // Moving along chords rather than towards the discrete surface is what keeps
 // the node near the smooth surface the mesh approximates.
+// With `partners` = 2 (issue 10), each p_i also gets a p_0i with its second
+// widest partner, and the result is the mean of twice as many p_0i: where the
+// widest partner is a neighbour along the same thin row of faces (a vertex
+// between two contour lines), the second one pulls across the row.
 // Returns false when no p_i has a usable partner.
 template <class PointRange>
-bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& result)
+bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& result, unsigned partners = 1)
 {
   // Fixed-size scratch on the stack: no allocation, no initialisation; larger
   // rings (rare: valence above 32) take the same steps on the heap.
@@ -45,15 +49,17 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
     heap_scratch.resize(5 * k);
     scratch = heap_scratch.data();
   }
-  double *dx = scratch, *dy = scratch + k, *dz = scratch + 2 * k, *best_cosine = scratch + 3 * k;
-  std::size_t stack_best[stack_size];
+  double *dx = scratch, *dy = scratch + k, *dz = scratch + 2 * k, *best_cosine = scratch + 3 * k,
+         *second_cosine = scratch + 4 * k;
+  std::size_t stack_best[2 * stack_size];
   std::vector<std::size_t> heap_best;
   std::size_t* best = stack_best;
   if(k > stack_size)
   {
-    heap_best.resize(k);
+    heap_best.resize(2 * k);
     best = heap_best.data();
   }
+  std::size_t* second = best + k; // the second widest partner, with `partners` = 2
   // Unit directions from p0, once: the widest angle is the smallest cosine.
   // An unusable neighbour (at p0) gets the null direction and no partner.
   for(std::size_t i = 0; i < k; ++i)
@@ -64,8 +70,8 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
     dx[i] = d.x * inverse;
     dy[i] = d.y * inverse;
     dz[i] = d.z * inverse;
-    best_cosine[i] = l > 0 ? 2. : -HUGE_VAL;
-    best[i] = k;
+    best_cosine[i] = second_cosine[i] = l > 0 ? 2. : -HUGE_VAL;
+    best[i] = second[i] = k;
   }
   // Widest partner of each neighbour. The cosine is symmetric, so each pair is
   // measured once; both partners see their candidates in increasing index order,
@@ -77,32 +83,57 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
     {
       if(best_cosine[j] < -1) continue;
       const double cosine = dx[i] * dx[j] + dy[i] * dy[j] + dz[i] * dz[j];
-      if(cosine < best_cosine[i])
+      if(partners == 1)
       {
-        best_cosine[i] = cosine;
-        best[i] = j;
+        if(cosine < best_cosine[i])
+        {
+          best_cosine[i] = cosine;
+          best[i] = j;
+        }
+        if(cosine < best_cosine[j])
+        {
+          best_cosine[j] = cosine;
+          best[j] = i;
+        }
+        continue;
       }
-      if(cosine < best_cosine[j])
-      {
-        best_cosine[j] = cosine;
-        best[j] = i;
-      }
+      // The two widest, ties to the first seen.
+      const auto offer = [&](std::size_t to, std::size_t other) {
+        if(cosine < best_cosine[to])
+        {
+          second_cosine[to] = best_cosine[to];
+          second[to] = best[to];
+          best_cosine[to] = cosine;
+          best[to] = other;
+        }
+        else if(cosine < second_cosine[to])
+        {
+          second_cosine[to] = cosine;
+          second[to] = other;
+        }
+      };
+      offer(i, j);
+      offer(j, i);
     }
   }
   Vec3 sum;
   std::size_t count = 0;
-  for(std::size_t i = 0; i < k; ++i)
-  {
-    if(best[i] == k) continue;
+  const auto add_candidate = [&](std::size_t i, std::size_t j) {
+    if(j == k) return;
     const Vec3 a = neighbours[i];
-    const Vec3 b = neighbours[best[i]];
+    const Vec3 b = neighbours[j];
     const Vec3 chord = a - b;
     const double chord_sq = squared_length(chord);
-    if(!(chord_sq > 0)) continue; // p_i and p_j coincide: no direction
+    if(!(chord_sq > 0)) return; // p_i and p_j coincide: no direction
     const Vec3 midpoint = (a + b) * 0.5;
     // p0 + u (u . (m - p0)) with u the unit chord, written without the square root.
     sum += p0 + chord * (dot(midpoint - p0, chord) / chord_sq);
     ++count;
+  };
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    add_candidate(i, best[i]);
+    if(partners == 2) add_candidate(i, second[i]);
   }
   if(count == 0) return false;
   result = sum * (1.0 / double(count));
@@ -122,6 +153,7 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
 struct Trapezium_rule
 {
   double centroid_blend = 0;
+  unsigned widest_partners = 1; // 1: the paper's rule; 2: see trapezium_position()
 
   template <class vertex_descriptor, class Compact>
   bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
@@ -136,7 +168,7 @@ struct Trapezium_rule
     };
     const std::size_t slot = mesh.slot_of(v);
     const Vec3 p0 = mesh.position(v);
-    if(!trapezium_position(p0, Ring_points{mesh, mesh.ring(slot)}, candidate)) return false;
+    if(!trapezium_position(p0, Ring_points{mesh, mesh.ring(slot)}, candidate, widest_partners)) return false;
     if(centroid_blend > 0)
     {
       // In the star's tangent plane, as the engine's centroid fallback takes it.
