@@ -6,6 +6,7 @@
 //   meshimprove smooth   [--method M] [--iterations N] [--threads N] [--quiet] [--in-place]
 //                        [--acceptance A] [--step-halvings N] [--max-deviation R] [--max-normal-change D]
 //                        [--min-gain Q] [--slide-border] [--sharp-angle D] [--project P]
+//                        [--centroid-blend W] [--widest-partners N]
 //                        [--report FILE] [--png FILE.png] IN OUT
 //   meshimprove quality  IN [--json]
 //   meshimprove compare  ORIGINAL RESULT [--json]
@@ -148,7 +149,8 @@ void print_main_help(std::ostream& os)
         "                     [--acceptance A] [--step-halvings N] [--max-deviation R]\n"
         "                     [--max-normal-change D] [--min-gain Q] [--slide-border]\n"
         "                     [--sharp-angle D [--max-crease-change D]] [--centroid-blend W]\n"
-        "                     [--project none|tangent|jet|input] [--report FILE] [--png FILE.png] IN OUT\n"
+        "                     [--widest-partners N] [--project none|tangent|jet|input]\n"
+        "                     [--report FILE] [--png FILE.png] IN OUT\n"
         "  meshimprove quality IN [--json]\n"
         "  meshimprove compare ORIGINAL RESULT [--json]\n"
         "  meshimprove generate cubic|sphere|plane [--size N] [--jitter J] [--seed S] [--quiet] OUT\n"
@@ -211,8 +213,8 @@ void print_smooth_help(std::ostream& os)
         "                   when FILE ends in .json (the keys \"input\", \"output\",\n"
         "                   \"method\", \"iterations\", \"passes\", \"moves\",\n"
         "                   \"free_vertices\", \"projection\", \"projection_fallbacks\",\n"
-        "                   \"acceptance\", \"centroid_blend\", then those of 'compare\n"
-        "                   --json'), else text\n"
+        "                   \"acceptance\", \"centroid_blend\", \"widest_partners\", then\n"
+        "                   those of 'compare --json'), else text\n"
         "  --png FILE.png   also write a 1200 x 600 picture: IN and OUT side by side, each\n"
         "                   face coloured by its signed quality along the reference\n"
         "                   normals of IN (the summary's columns), with the colour scale\n"
@@ -246,6 +248,10 @@ void print_smooth_help(std::ostream& os)
                            "neighbours (in the tangent plane of its faces) before the projection and the quality check; W in [0, 1], "
                            "0.5 with --acceptance blend, else 0. It keeps the vertex normals closer to those of IN for "
                            "the same quality gain"},
+    {"--widest-partners N", "(td only) with how many partners each neighbour of a vertex makes a candidate: 1 (the "
+                            "paper's rule, the default: the neighbour at the widest angle) or 2 (also the second "
+                            "widest; the candidate is then the mean of twice as many points). 2 raised the quality "
+                            "gain on plane meshes of contour lines (benchmark/paper/RESULTS.md, issue 10)"},
     {"--step-halvings N", "when a move is refused, try 1/2, 1/4, ... of it, up to N times, and keep the first that "
                           "passes; N in 0..64, default 0 (no step control)"},
     {"--max-deviation R", "never move a vertex farther than R times the bounding-box diagonal of IN (of its vertices "
@@ -838,6 +844,7 @@ std::string smooth_report_json(const Smooth_run& run, const Comparison& c)
      << ", \"projection\": " << json_string(projection_name(run.options.projection))
      << ", \"projection_fallbacks\": " << run.report.number_of_projection_fallbacks
      << ", \"acceptance\": " << json_string(run.acceptance) << ", \"centroid_blend\": " << json_number(run.options.centroid_blend)
+     << ", \"widest_partners\": " << run.options.widest_partners
      << ", " << comparison_json_members(c) << "}\n";
   return os.str();
 }
@@ -856,6 +863,7 @@ std::string smooth_report_text(const Smooth_run& run, const Comparison& c)
   if(run.projection_given) os << ", " << run.report.number_of_projection_fallbacks << " fallbacks";
   os << "\n  acceptance  " << run.acceptance;
   if(run.options.centroid_blend > 0) os << ", centroid blend " << number_text(run.options.centroid_blend);
+  if(run.options.widest_partners != 1) os << ", widest partners " << run.options.widest_partners;
   os << "\n";
   print_comparison_text(os, c, run.in, run.out);
   return os.str();
@@ -892,6 +900,7 @@ int run_smooth(const std::vector<std::string>& args)
                              {"--max-crease-change", true},
                              {"--project", true},
                              {"--centroid-blend", true},
+                             {"--widest-partners", true},
                              {"--report", true},
                              {"--png", true}},
                             command);
@@ -946,6 +955,11 @@ int run_smooth(const std::vector<std::string>& args)
   {
     options.centroid_blend = parse_real(*w, "--centroid-blend", 0, 1, command);
     td_only("--centroid-blend");
+  }
+  if(const auto n = arguments.value("--widest-partners"))
+  {
+    options.widest_partners = static_cast<unsigned int>(parse_integer(*n, "--widest-partners", 1, 2, command));
+    td_only("--widest-partners");
   }
   if(const auto n = arguments.value("--step-halvings"))
     options.step_halvings = static_cast<unsigned int>(parse_integer(*n, "--step-halvings", 0, 64, command));
@@ -1119,6 +1133,7 @@ int run_smooth(const std::vector<std::string>& args)
                                                                        : std::string()));
   if(td && options.centroid_blend > 0 && (arguments.has("--acceptance") || arguments.has("--centroid-blend")))
     settings.push_back("centroid blend " + number_text(options.centroid_blend));
+  if(td && options.widest_partners != 1) settings.push_back("widest partners " + std::to_string(options.widest_partners));
   if(arguments.has("--step-halvings")) settings.push_back("step halvings " + std::to_string(options.step_halvings));
   if(max_deviation)
     settings.push_back("max deviation " + number_text(*max_deviation) + " of the diagonal (" +

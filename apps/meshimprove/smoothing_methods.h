@@ -42,6 +42,7 @@ struct Smoothing_options
   bool centroid_fallback = false;                    // --acceptance search (issue 10)
   unsigned int step_extensions = 0;                  // --acceptance search: the line search's longer steps
   double centroid_blend = 0;                         // --acceptance blend, --centroid-blend (issue 10)
+  unsigned int widest_partners = 1;                  // --widest-partners (issue 10); only trapezium_drawing() reads it
   double maximum_relative_deviation = HUGE_VAL;      // --max-deviation, relative to the bounding-box diagonal
   // --max-deviation again, made absolute with the diagonal of the vertices on a
   // face (the box `compare` divides by); HUGE_VAL unless the input has isolated
@@ -85,6 +86,8 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
       o.centroid_fallback,
     P::centroid_blend(
       o.centroid_blend,
+    P::widest_partners(
+      o.widest_partners,
     P::step_extensions(
       o.step_extensions,
     P::step_halvings(
@@ -99,7 +102,7 @@ SMI::Improvement_report run_with_options(Mesh& mesh, const Smoothing_options& o,
               o.minimum_quality_gain,
               P::slide_border(
                 o.slide_border,
-                P::maximum_crease_change(o.maximum_crease_change, P::projection(o.projection, cgal_parameters))))))))))));
+                P::maximum_crease_change(o.maximum_crease_change, P::projection(o.projection, cgal_parameters)))))))))))));
   return smoother(mesh, np);
 }
 

@@ -1278,6 +1278,73 @@ TEST_F(Cli, RelaxedAcceptanceGainsAtLeastAsMuchAsStrict)
             << summary_row(strict, "inverted faces").first << ")" << std::endl;
 }
 
+// --widest-partners (issue 10): td's candidate from the two widest partners of
+// every neighbour. 1 is the paper's rule and td's default, so giving it changes
+// nothing; 2 gives another result, and the summary and the report say so.
+TEST_F(Cli, WidestPartnersTwoChangesTdAndOneIsTheDefault)
+{
+  ok("generate plane --size 12 " + q(file("plane.off")));
+  const std::string io = " " + q(file("plane.off")) + " ";
+  const std::string by_default = ok("smooth --iterations 3" + io + q(file("default.off")));
+  const std::string one = ok("smooth --iterations 3 --widest-partners 1" + io + q(file("one.off")));
+  const std::string two = ok("smooth --iterations 3 --widest-partners 2 --report " + q(file("two.json")) + io +
+                             q(file("two.off")));
+  EXPECT_EQ(read_file(file("one.off")), read_file(file("default.off")));
+  EXPECT_NE(read_file(file("two.off")), read_file(file("default.off")));
+  expect_same_faces(parse_off(read_file(file("plane.off"))), parse_off(read_file(file("two.off"))));
+  // The summary lists the setting only when it is not the paper's rule; td's defaults stay blend and input.
+  EXPECT_EQ(one.find("widest partners"), std::string::npos) << one;
+  EXPECT_EQ(one.find("  options: "), std::string::npos) << one;
+  EXPECT_NE(two.find("  options: widest partners 2\n"), std::string::npos) << two;
+  EXPECT_NE(two.find("td's defaults: acceptance blend"), std::string::npos) << two;
+  EXPECT_LE(summary_number(two, "inverted faces", true), summary_number(two, "inverted faces", false)) << two;
+  const std::string json = read_file(file("two.json"));
+  EXPECT_NE(json.find(", \"widest_partners\": 2, "), std::string::npos) << json;
+  EXPECT_EQ(json_number(json, "widest_partners"), 2) << json;
+  EXPECT_EQ(json_number(json, "centroid_blend"), 0.5) << json;
+  // With the paper's TD too (strict, no projection): 1 is what it always did, 2 differs.
+  const std::string paper = " --iterations 3 --acceptance strict --project none" + io;
+  ok("smooth --quiet" + paper + q(file("paper.off")));
+  ok("smooth --quiet --widest-partners=1" + paper + q(file("paper1.off")));
+  ok("smooth --quiet --widest-partners=2" + paper + q(file("paper2.off")));
+  EXPECT_EQ(read_file(file("paper1.off")), read_file(file("paper.off")));
+  EXPECT_NE(read_file(file("paper2.off")), read_file(file("paper.off")));
+  // The text report names it next to the centroid blend.
+  ok("smooth --quiet --iterations 1 --widest-partners 2 --report " + q(file("two.txt")) + io + q(file("t.off")));
+  const std::string text = read_file(file("two.txt"));
+  EXPECT_NE(text.find("\n  acceptance  blend, centroid blend 0.5, widest partners 2\n"), std::string::npos) << text;
+  expect_no_leftover_temporaries();
+}
+
+TEST_F(Cli, WidestPartnersTakesOneOrTwoWithTdOnly)
+{
+  ok("generate plane --size 6 --quiet " + q(file("plane.off")));
+  const std::string io = " " + q(file("plane.off")) + " " + q(file("out.off"));
+  for(const char* value : {"0", "3", "x", "-1", "1.5", ""})
+  {
+    const Result r = meshimprove("smooth --widest-partners '" + std::string(value) + "'" + io);
+    EXPECT_EQ(r.exit_code, 1) << value;
+    ASSERT_EQ(r.err_lines().size(), 1u) << value << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("meshimprove: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("'--widest-partners'"), std::string::npos) << value << ": " << r.err;
+    EXPECT_NE(r.err.find("[1, 2]"), std::string::npos) << value << ": " << r.err;
+    EXPECT_FALSE(fs::exists(file("out.off"))) << value;
+  }
+  for(const char* method : {"laplacian", "smart-laplacian", "bds"})
+  {
+    const Result r = meshimprove("smooth --method " + std::string(method) + " --widest-partners 2" + io);
+    EXPECT_EQ(r.exit_code, 1) << method;
+    ASSERT_EQ(r.err_lines().size(), 1u) << method << ": " << r.err;
+    EXPECT_NE(r.err.find("'--widest-partners'"), std::string::npos) << method << ": " << r.err;
+    EXPECT_NE(r.err.find("--method td only"), std::string::npos) << method << ": " << r.err;
+    EXPECT_FALSE(fs::exists(file("out.off"))) << method;
+  }
+  const std::string help = ok("smooth --help");
+  EXPECT_NE(help.find("\n  --widest-partners N "), std::string::npos) << help;
+  EXPECT_NE(ok("--help").find("[--widest-partners N]"), std::string::npos);
+  expect_no_leftover_temporaries();
+}
+
 // ---------------------------------------------------------------- errors
 
 struct Error_case
@@ -1408,6 +1475,7 @@ TEST_F(Cli, ErrorMessagesSayWhatIsWrong)
   for(const auto& [args, words] : std::vector<std::pair<std::string, std::vector<std::string>>>{
         {"--acceptance lax", {"'--acceptance'", "strict, relaxed, blend or search", "'lax'"}},
         {"--centroid-blend 1.5", {"'--centroid-blend'", "[0, 1]", "'1.5'"}},
+        {"--widest-partners 3", {"'--widest-partners'", "[1, 2]", "'3'"}},
         {"--step-halvings 65", {"'--step-halvings'", "[0, 64]", "'65'"}},
         {"--max-deviation -1", {"'--max-deviation'", ">= 0", "'-1'"}},
         {"--max-normal-change 181", {"'--max-normal-change'", "[0, 180]", "'181'"}},
@@ -1595,13 +1663,14 @@ TEST_F(Cli, SmoothReportJsonHoldsTheRunAndTheMeasuresOfCompare)
   EXPECT_EQ(std::count(json.begin(), json.end(), '\n'), 1) << json;
   std::vector<std::string> keys = {"input",      "output",     "method",         "iterations",
                                    "passes",     "moves",      "free_vertices",  "projection",
-                                   "projection_fallbacks", "acceptance", "centroid_blend"};
+                                   "projection_fallbacks", "acceptance", "centroid_blend", "widest_partners"};
   keys.insert(keys.end(), compare_keys.begin(), compare_keys.end());
   EXPECT_EQ(top_level_keys(json), keys) << json;
   EXPECT_NE(json.find("\"method\": \"td\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"projection\": \"input\""), std::string::npos) << json; // td's defaults
   EXPECT_NE(json.find("\"acceptance\": \"blend\""), std::string::npos) << json;
   EXPECT_EQ(json_number(json, "centroid_blend"), 0.5) << json;
+  EXPECT_EQ(json_number(json, "widest_partners"), 1) << json; // the paper's rule, td's default too
   EXPECT_EQ(json_number(json, "iterations"), 4);
   EXPECT_EQ(json_number(json, "projection_fallbacks"), 0);
   // The passes and moves of the summary.
