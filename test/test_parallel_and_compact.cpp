@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <CGAL/Surface_mesh_improvement/generators.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Surface_mesh_improvement/internal/mesh_access.h>
 #include <CGAL/Surface_mesh_improvement/internal/node_movement_engine.h>
 #include <CGAL/Surface_mesh_improvement/internal/reference_normals.h>
@@ -161,49 +162,79 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
 {
   // A grid with a border and feature lines, over 8192 vertices so that the
   // parallel set-up splits it into chunks: every record, slot by slot, is the
-  // sequential one, sliding curves and dropped vertices included.
-  Mesh m;
-  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, m);
-  ASSERT_GT(num_vertices(m), 2 * 8192u);
-  auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
-  for(auto e : edges(m)) feature[e] = std::size_t(e) % 7 == 0;
-  using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
-                                              decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
-  const auto is_curve_edge = [&](Mesh::Halfedge_index h) { return feature[edge(h, m)] || is_border_edge(h, m); };
-  // Keeps surface vertices and the vertices of exactly two curve edges, sliding.
-  const auto keep = [](vertex_descriptor, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>& curve) {
-    if(kind.curve_edges == 2) curve = {kind.curve[0], kind.curve[1]};
-    return kind.curve_edges == 0 || kind.curve_edges == 2;
-  };
-  std::vector<vertex_descriptor> candidates(vertices(m).begin(), vertices(m).end());
-  std::reverse(candidates.begin(), candidates.end()); // the caller's order, not the index order
-  Compact sequential(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
-  Compact parallel(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
-  sequential.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-  parallel.add_free_vertices(candidates, is_curve_edge, keep, true, 7);
-  const std::size_t n = sequential.number_of_free_vertices();
-  ASSERT_EQ(parallel.number_of_free_vertices(), n);
-  ASSERT_LT(n, num_vertices(m)); // some vertices were dropped
-  std::size_t sliding = 0;
-  for(std::size_t slot = 0; slot < n; ++slot)
+  // sequential one, sliding curves and dropped vertices included. Triangles,
+  // quads (whose diagonals are ring entries not joined by an edge), and a mix
+  // whose first chunks are all triangles and the later ones quads: the records
+  // that are only kept once needed are joined right whatever each chunk holds.
+  Mesh triangles, quads, mixed;
+  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, triangles);
+  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, quads, SMI::Grid_cells::QUADS);
+  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, mixed, SMI::Grid_cells::QUADS);
   {
-    ASSERT_EQ(parallel.free_vertex(slot), sequential.free_vertex(slot)) << slot;
-    ASSERT_EQ(parallel.slot_of(sequential.free_vertex(slot)), slot);
-    const auto ring = sequential.ring(slot), star = sequential.star(slot);
-    ASSERT_EQ(std::vector<std::uint32_t>(parallel.ring(slot).begin(), parallel.ring(slot).end()),
-              std::vector<std::uint32_t>(ring.begin(), ring.end())) << slot;
-    ASSERT_EQ(std::vector<std::uint32_t>(parallel.star(slot).begin(), parallel.star(slot).end()),
-              std::vector<std::uint32_t>(star.begin(), star.end())) << slot;
-    for(std::size_t k = 0; k < ring.size(); ++k)
-      ASSERT_EQ(parallel.joined_by_edge(slot, k), sequential.joined_by_edge(slot, k));
-    ASSERT_EQ(parallel.curve(slot), sequential.curve(slot)) << slot;
-    const auto* a = parallel.star_places(slot);
-    const auto* b = sequential.star_places(slot);
-    ASSERT_EQ(a == nullptr, b == nullptr);
-    for(std::size_t j = 0; a && j < star.size(); ++j) ASSERT_EQ(a[j], b[j]);
-    sliding += sequential.on_curve(slot);
+    // The upper rows (the highest indices: the first candidates, below) as triangles.
+    std::vector<Mesh::Face_index> upper;
+    for(auto f : faces(mixed))
+    {
+      bool high = true;
+      for(auto v : vertices_around_face(halfedge(f, mixed), mixed)) high = high && mixed.point(v).y() > 0;
+      if(high) upper.push_back(f);
+    }
+    for(auto f : upper) CGAL::Euler::split_face(halfedge(f, mixed), next(next(halfedge(f, mixed), mixed), mixed), mixed);
   }
-  EXPECT_GT(sliding, 0u);
+  for(Mesh* mp : {&triangles, &quads, &mixed})
+  {
+    Mesh& m = *mp;
+    const char* name = mp == &triangles ? "triangles" : mp == &quads ? "quads" : "mixed";
+    ASSERT_GT(num_vertices(m), 2 * 8192u);
+    auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+    for(auto e : edges(m)) feature[e] = std::size_t(e) % 7 == 0;
+    using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
+                                                decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
+    const auto is_curve_edge = [&](Mesh::Halfedge_index h) { return feature[edge(h, m)] || is_border_edge(h, m); };
+    // Keeps surface vertices and the vertices of exactly two curve edges, sliding.
+    const auto keep = [](vertex_descriptor, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>& curve) {
+      if(kind.curve_edges == 2) curve = {kind.curve[0], kind.curve[1]};
+      return kind.curve_edges == 0 || kind.curve_edges == 2;
+    };
+    std::vector<vertex_descriptor> candidates(vertices(m).begin(), vertices(m).end());
+    std::reverse(candidates.begin(), candidates.end()); // the caller's order, not the index order
+    Compact sequential(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+    Compact parallel(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+    sequential.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    parallel.add_free_vertices(candidates, is_curve_edge, keep, true, 7);
+    const std::size_t n = sequential.number_of_free_vertices();
+    ASSERT_EQ(parallel.number_of_free_vertices(), n) << name;
+    ASSERT_LT(n, num_vertices(m)) << name; // some vertices were dropped
+    std::size_t sliding = 0, diagonals = 0;
+    for(std::size_t slot = 0; slot < n; ++slot)
+    {
+      ASSERT_EQ(parallel.free_vertex(slot), sequential.free_vertex(slot)) << name << " " << slot;
+      ASSERT_EQ(parallel.slot_of(sequential.free_vertex(slot)), slot);
+      const auto ring = sequential.ring(slot), star = sequential.star(slot);
+      ASSERT_EQ(std::vector<std::uint32_t>(parallel.ring(slot).begin(), parallel.ring(slot).end()),
+                std::vector<std::uint32_t>(ring.begin(), ring.end())) << name << " " << slot;
+      ASSERT_EQ(std::vector<std::uint32_t>(parallel.star(slot).begin(), parallel.star(slot).end()),
+                std::vector<std::uint32_t>(star.begin(), star.end())) << name << " " << slot;
+      for(std::size_t k = 0; k < ring.size(); ++k)
+      {
+        ASSERT_EQ(parallel.joined_by_edge(slot, k), sequential.joined_by_edge(slot, k)) << name << " " << slot;
+        // Whether ring[k] is an edge neighbour, read from the mesh.
+        const auto v = sequential.free_vertex(slot);
+        bool edge_neighbour = false;
+        for(auto w : vertices_around_target(halfedge(v, m), m)) edge_neighbour = edge_neighbour || get(CGAL::vertex_index, m, w) == ring[k];
+        ASSERT_EQ(sequential.joined_by_edge(slot, k), edge_neighbour) << name << " " << slot;
+        diagonals += !edge_neighbour;
+      }
+      ASSERT_EQ(parallel.curve(slot), sequential.curve(slot)) << name << " " << slot;
+      const auto* a = parallel.star_places(slot);
+      const auto* b = sequential.star_places(slot);
+      ASSERT_EQ(a == nullptr, b == nullptr);
+      for(std::size_t j = 0; a && j < star.size(); ++j) ASSERT_EQ(a[j], b[j]);
+      sliding += sequential.on_curve(slot);
+    }
+    EXPECT_GT(sliding, 0u) << name;
+    EXPECT_EQ(diagonals > 0, mp != &triangles) << name;
+  }
 }
 #endif

@@ -214,7 +214,7 @@ public:
         if(joined_by_edge.empty()) joined_by_edge.assign(ring.values.size(), 1);
         else joined_by_edge.insert(joined_by_edge.end(), more.ring.values.size(), std::uint8_t(1));
       }
-      else
+      if(!more.joined_by_edge.empty())
         joined_by_edge.insert(joined_by_edge.end(), more.joined_by_edge.begin(), more.joined_by_edge.end());
       if(curve.empty() != more.curve.empty())
       {
