@@ -301,16 +301,17 @@ TEST(QualityVariants, CentroidBlendOutsideTheUnitIntervalIsRefused)
   }
 }
 
-// widest_partners(2): TD's position is the mean of the p_0i of every neighbour
-// with its widest and its second widest partner, checked against a brute-force
-// reading of that definition on random rings (ties have probability zero).
+// TD's position is the mean of the p_0i of every neighbour with its widest
+// partner (and, with widest_partners(2), its second widest), checked against a
+// brute-force reading of that definition on random rings (ties have
+// probability zero), small ones and some beyond the rule's 32-entry scratch.
 TEST(QualityVariants, TwoWidestPartnersAverageBothPartnersCandidates)
 {
   using SMI::internal::Vec3;
   CGAL::Random random(20261215);
   for(int trial = 0; trial < 200; ++trial)
   {
-    const std::size_t k = 3 + std::size_t(random.get_int(0, 8));
+    const std::size_t k = trial % 20 == 0 ? 40 : 3 + std::size_t(random.get_int(0, 8));
     const Vec3 p0(random.get_double(-0.1, 0.1), random.get_double(-0.1, 0.1), random.get_double(-0.05, 0.05));
     std::vector<Vec3> ring;
     for(std::size_t i = 0; i < k; ++i)
@@ -319,7 +320,7 @@ TEST(QualityVariants, TwoWidestPartnersAverageBothPartnersCandidates)
       const double r = random.get_double(0.5, 1.5);
       ring.push_back(Vec3(r * std::cos(t), r * std::sin(t), random.get_double(-0.2, 0.2)));
     }
-    Vec3 expected;
+    Vec3 expected, expected_one;
     std::size_t count = 0;
     for(std::size_t i = 0; i < k; ++i)
     {
@@ -335,15 +336,19 @@ TEST(QualityVariants, TwoWidestPartnersAverageBothPartnersCandidates)
         // The point of the line through p0 parallel to p_i p_j that is as far from p_i as from p_j.
         const Vec3 a = ring[i], b = ring[by_angle[t].second];
         const Vec3 u = SMI::internal::normalized(a - b);
-        expected += p0 + u * SMI::internal::dot((a + b) * 0.5 - p0, u);
+        const Vec3 p0i = p0 + u * SMI::internal::dot((a + b) * 0.5 - p0, u);
+        expected += p0i;
+        if(t == 0) expected_one += p0i;
         ++count;
       }
     }
+    expected_one = expected_one * (2.0 / double(count));
     expected = expected * (1.0 / double(count));
     Vec3 one, two;
     ASSERT_TRUE(SMI::internal::trapezium_position(p0, ring, one, 1));
     ASSERT_TRUE(SMI::internal::trapezium_position(p0, ring, two, 2));
     EXPECT_LT(SMI::internal::length(two - expected), 1e-9) << "trial " << trial;
+    EXPECT_LT(SMI::internal::length(one - expected_one), 1e-9) << "trial " << trial << ": the paper's rule";
     if(k > 3) EXPECT_GT(SMI::internal::length(two - one), 1e-9) << "trial " << trial << ": the second partner changes the mean";
   }
 }
@@ -382,5 +387,28 @@ TEST(QualityVariants, WidestPartnersOtherThanOneOrTwoIsRefused)
                  std::invalid_argument)
       << partners;
     EXPECT_EQ(positions(m), positions(start)) << "nothing moves before the parameters are checked";
+  }
+}
+
+// On a quad mesh the ring holds the diagonal corners too: the second partner
+// works the same way there, and the check still turns no sound quad over.
+TEST(QualityVariants, TwoWidestPartnersOnAQuadMesh)
+{
+  Mesh start;
+  SMI::make_height_field_grid(16, SMI::cubic_surface_height, 0.2, 3, start, SMI::Grid_cells::QUADS);
+  const auto normals = reference_normals(start);
+  const auto before = quality_along(start, normals);
+  for(unsigned partners : {1u, 2u})
+  {
+    Mesh m = start;
+    const auto report = SMI::trapezium_drawing(
+      m, SMI::parameters::acceptance_rule(
+           SMI::Acceptance::RELAXED,
+           SMI::parameters::centroid_fallback(true, SMI::parameters::widest_partners(partners, params::number_of_iterations(5)))));
+    const auto after = quality_along(m, normals);
+    EXPECT_GT(report.number_of_moves(), 0u) << partners;
+    EXPECT_EQ(after.inverted, 0u) << partners;
+    EXPECT_GT(after.mean, before.mean) << partners;
+    EXPECT_GT(after.min, 0.0) << partners << ": no quad ends degenerate or folded";
   }
 }

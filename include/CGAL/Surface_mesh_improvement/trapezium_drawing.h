@@ -203,10 +203,9 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamDescription{(package parameter) with how many partners each neighbour `p_i` of a surface vertex makes a
  *                           candidate `p_0i`: `1`, the paper's rule (the neighbour making the widest angle with `p_i`),
  *                           or `2` (also the second widest), TD's position then being the mean of twice as many
- *                           `p_0i`. On the plane contour terrain of `benchmark/paper/RESULTS.md` (issue 10) the second
- *                           partner raised the gain in mean quality by 44 % with the relaxed rule and the centroid
- *                           fallback, and with `centroid_blend(0.5)` it turned the normals least of all methods on
- *                           `armadillo.off` at matched gain; elsewhere it changed the gain by a few percent either way.}
+ *                           `p_0i`. In `benchmark/paper/RESULTS.md` (issue 10), with the relaxed rule and the centroid
+ *                           fallback, the second partner raised the gain in mean quality by 44 % on the plane contour
+ *                           terrain and by 25 % on `fandisk.off`, and lowered it by 0.3 to 6 % on the four other inputs.}
  *     \cgalParamType{unsigned int}
  *     \cgalParamDefault{`1` (the paper's TD)}
  *     \cgalParamExtra{Throws `std::invalid_argument` for any other value than 1 or 2.}

@@ -78,10 +78,12 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
   // so ties go to the first, as a row-by-row search would.
   for(std::size_t i = 0; i < k; ++i)
   {
-    if(best_cosine[i] < -1) continue;
+    // -HUGE_VAL marks an unusable neighbour: no cosine reaches it, while two
+    // opposite directions can give a cosine a rounding below -1.
+    if(best_cosine[i] == -HUGE_VAL) continue;
     for(std::size_t j = i + 1; j < k; ++j)
     {
-      if(best_cosine[j] < -1) continue;
+      if(best_cosine[j] == -HUGE_VAL) continue;
       const double cosine = dx[i] * dx[j] + dy[i] * dy[j] + dz[i] * dz[j];
       if(partners == 1)
       {
