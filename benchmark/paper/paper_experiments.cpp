@@ -2738,6 +2738,7 @@ void run_quality(Context& ctx)
     "TD relaxed + centroid fallback, each widest pair once",
     "TD relaxed + centroid fallback, candidates weighted by chord length"};
   std::ostringstream variants_reading;
+  std::map<std::string, std::vector<std::string>> gains_more_on, gains_less_on; // per target variant, against the paper's targets
   std::ostringstream reading;
   std::vector<std::string> target_lowers, target_inverts, search_needed, border_bound;
   for(Input& in : inputs)
@@ -2939,12 +2940,14 @@ void run_quality(Context& ctx)
           if(i == methods.size()) continue;
           variants_reading << "; " << name.substr(plain_name.size() + 2) << " " << fmt(out[i].gain, 4) << ", "
                            << fmt(out[i].normal, 3) << " deg";
+          (out[i].gain > out[plain].gain ? gains_more_on : gains_less_on)[name].push_back(in.name);
         }
         const std::size_t chosen = index_of(default_name), two = index_of(two_partner_default_name);
         if(chosen < methods.size() && two < methods.size())
-          variants_reading << " meshimprove's default " << fmt(out[chosen].gain, 4) << ", " << fmt(out[chosen].normal, 3)
+          variants_reading << "; meshimprove's default " << fmt(out[chosen].gain, 4) << ", " << fmt(out[chosen].normal, 3)
                            << " deg, with two widest partners " << fmt(out[two].gain, 4) << ", " << fmt(out[two].normal, 3)
-                           << " deg;";
+                           << " deg";
+        variants_reading << ";";
       }
     }
     if(best_peer < methods.size() && reference_gain > 0)
@@ -3155,10 +3158,13 @@ void run_quality(Context& ctx)
          << "of its ring polygon, so rings laid on a kinked facet surface tilt with its kinks: the table takes the blend's "
          << "result without projection and puts its free vertices on the start's faces afterwards, in one step, which "
          << "changes the quality little (gain share) and the normals by the column \"added by the snap\"; on a closed mesh "
-         << "it also shrinks the volume, since the facets lie inside the convex parts of the surface they sample. Where a peer "
+         << "it also changes the volume (the facets lie inside the convex parts of the surface they sample and outside "
+         << "the concave ones). Where a peer "
          << "that inverts nothing turns the normals less than the default: " << listed(facet_lag)
-         << ". A peer off the facets pays for its normals in distance to the start; `--project none` (or `jet`) is the "
-         << "choice when the normals matter more than the facets (see also the shape at matched gain, where the "
+         << ". A peer off the facets pays for its normals in distance to the start. Where the snap costs much (a "
+         << "large \"added by the snap\"), `--project none` (or `jet`) keeps the normals closer to the start's; where it "
+         << "costs little, the projected default's normal change is within a few hundredths of a degree of the "
+         << "unprojected blend's, or below it (first and fourth columns; see also the shape at matched gain, where the "
          << "projection is one of the variants).\n\n";
   ctx.md << "**TD's targets: more partners, other averages.** Issue 10 also asked how the candidates p_0i are averaged "
          << "and whether more than the single widest partner helps. With the relaxed rule and the centroid fallback: "
@@ -3167,11 +3173,16 @@ void run_quality(Context& ctx)
          << "other's widest counted once (the paper's mean counts it twice) and the mean of the p_0i weighted by their "
          << "chord's length. Gain in mean k and mean normal change, against "
          << "the same engine with the paper's targets:" << variants_reading.str()
-         << " (all rows in the tables above). Two partners raise the gain on the plane terrain, where the widest "
-         << "partner of a vertex between two contour lines is its neighbour along the same line, and on the fandisk; on "
-         << "the other inputs the mean of the paper's pairs does as well or better, and with the default's blend and "
-         << "projection the difference shrinks further: the default keeps the paper's single partner. In the shape at "
-         << "matched gain (above), the blend with two partners is one of the variants compared.\n\n";
+         << " (all rows in the tables above).";
+  for(const std::string& name : target_variants)
+    ctx.md << " With " << name.substr(plain_name.size() + 2) << ", TD gains more than with the paper's targets on "
+           << gains_more_on[name].size() << " inputs (" << listed(gains_more_on[name]) << ") and less on "
+           << gains_less_on[name].size() << " (" << listed(gains_less_on[name]) << ").";
+  ctx.md << " The second partner helps most on the plane terrain, where the widest partner of a vertex between two "
+         << "contour lines is its neighbour along the same line and the second pulls across the row of thin faces; "
+         << "the other two variants change the gain less there (rows above). With the default's blend and projection "
+         << "the second partner's lead on the terrain is smaller (row above), and the default keeps the paper's single "
+         << "partner. In the shape at matched gain (above), the blend with two partners is one of the variants compared.\n\n";
   ctx.md << "**Reading.** Per input, the gain in mean k of each step from TD's targets alone to the line search and to "
          << "meshimprove's default:"
          << reading.str() << " TD's targets alone (TD without the check) lower the mean k on: " << listed(target_lowers)
