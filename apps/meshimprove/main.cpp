@@ -251,7 +251,8 @@ void print_smooth_help(std::ostream& os)
     {"--widest-partners N", "(td only) with how many partners each neighbour of a vertex makes a candidate: 1 (the "
                             "paper's rule, the default: the neighbour at the widest angle) or 2 (also the second "
                             "widest; the candidate is then the mean of twice as many points). 2 raised the quality "
-                            "gain on plane meshes of contour lines (benchmark/paper/RESULTS.md, issue 10)"},
+                            "gain on the plane contour terrain of benchmark/paper/RESULTS.md (issue 10) and lowered "
+                            "it slightly on most curved inputs there"},
     {"--step-halvings N", "when a move is refused, try 1/2, 1/4, ... of it, up to N times, and keep the first that "
                           "passes; N in 0..64, default 0 (no step control)"},
     {"--max-deviation R", "never move a vertex farther than R times the bounding-box diagonal of IN (of its vertices "
