@@ -156,6 +156,16 @@ double mean_ring_offset(const Mesh& m)
 
 double mean_k(const Mesh& m) { return quality_along(m, reference_normals(m)).mean; }
 
+// `call` on a copy of `start` must throw std::invalid_argument and leave the
+// copy as it was: a bad parameter is refused before anything moves.
+template <class Call>
+void expect_refused_before_any_move(const Mesh& start, const Call& call, const std::string& what)
+{
+  Mesh m = start;
+  EXPECT_THROW(call(m), std::invalid_argument) << what;
+  EXPECT_EQ(positions(m), positions(start)) << what << ": nothing moves before the parameters are checked";
+}
+
 } // namespace
 
 TEST(QualityVariants, NoSoundFaceTurnsOverOnJitteredMeshes)
@@ -292,13 +302,9 @@ TEST(QualityVariants, CentroidBlendOutsideTheUnitIntervalIsRefused)
   Mesh start;
   SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.2, 7, start);
   for(double blend : {-0.1, 1.5, std::nan("")})
-  {
-    Mesh m = start;
-    EXPECT_THROW(SMI::trapezium_drawing(m, SMI::parameters::centroid_blend(blend, params::number_of_iterations(2))),
-                 std::invalid_argument)
-      << blend;
-    EXPECT_EQ(positions(m), positions(start)) << "nothing moves before the parameters are checked";
-  }
+    expect_refused_before_any_move(
+      start, [&](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::centroid_blend(blend, params::number_of_iterations(2))); },
+      "centroid_blend " + std::to_string(blend));
 }
 
 // TD's position is the mean of the p_0i of every neighbour with its widest
@@ -381,13 +387,9 @@ TEST(QualityVariants, WidestPartnersOtherThanOneOrTwoIsRefused)
   Mesh start;
   SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.2, 7, start);
   for(unsigned partners : {0u, 3u})
-  {
-    Mesh m = start;
-    EXPECT_THROW(SMI::trapezium_drawing(m, SMI::parameters::widest_partners(partners, params::number_of_iterations(2))),
-                 std::invalid_argument)
-      << partners;
-    EXPECT_EQ(positions(m), positions(start)) << "nothing moves before the parameters are checked";
-  }
+    expect_refused_before_any_move(
+      start, [&](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::widest_partners(partners, params::number_of_iterations(2))); },
+      "widest_partners " + std::to_string(partners));
 }
 
 // On a quad mesh the ring holds the diagonal corners too: the second partner

@@ -2552,6 +2552,10 @@ void run_quality(Context& ctx)
       relaxed, SMI::parameters::centroid_fallback(
                  true, SMI::parameters::step_halvings(3u, SMI::parameters::step_extensions(3u, np))));
   };
+  // meshimprove's --acceptance blend: relaxed rule, centroid fallback, candidates halfway to the centroid; in front of `np`.
+  auto blend_td = [&](const auto& np) {
+    return SMI::parameters::acceptance_rule(relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::centroid_blend(0.5, np)));
+  };
   std::vector<Method_column> methods = {
     {"Laplacian", true, false, [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) { return SMI::laplacian_smoothing(m, np_of(p, h)); }},
     {"smart Laplacian", true, false,
@@ -2593,19 +2597,12 @@ void run_quality(Context& ctx)
      }},
     {two_partner_blend_name, false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(
-         m, SMI::parameters::acceptance_rule(
-              relaxed, SMI::parameters::centroid_fallback(
-                         true, SMI::parameters::centroid_blend(0.5, SMI::parameters::widest_partners(2u, np_of(p, h))))));
+       return SMI::trapezium_drawing(m, blend_td(SMI::parameters::widest_partners(2u, np_of(p, h))));
      }},
     {two_partner_default_name, false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
        return SMI::trapezium_drawing(
-         m, SMI::parameters::acceptance_rule(
-              relaxed, SMI::parameters::centroid_fallback(
-                         true, SMI::parameters::centroid_blend(
-                                 0.5, SMI::parameters::widest_partners(
-                                        2u, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h)))))));
+         m, blend_td(SMI::parameters::widest_partners(2u, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h)))));
      }},
     {"TD relaxed + centroid fallback, each widest pair once", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
@@ -2648,17 +2645,11 @@ void run_quality(Context& ctx)
      }},
     {"TD relaxed + centroid fallback + centroid blend 0.5", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(
-         m, SMI::parameters::acceptance_rule(
-              relaxed, SMI::parameters::centroid_fallback(true, SMI::parameters::centroid_blend(0.5, np_of(p, h)))));
+       return SMI::trapezium_drawing(m, blend_td(np_of(p, h)));
      }},
     {default_name, false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
-       return SMI::trapezium_drawing(
-         m, SMI::parameters::acceptance_rule(
-              relaxed, SMI::parameters::centroid_fallback(
-                         true, SMI::parameters::centroid_blend(
-                                 0.5, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))))));
+       return SMI::trapezium_drawing(m, blend_td(SMI::parameters::projection(SMI::Projection::INPUT_SURFACE, np_of(p, h))));
      }},
     {"TD relaxed + centroid fallback + line search + centroid blend 0.5", false, false,
      [&](Mesh& m, unsigned p, std::set<vertex_descriptor>& h) {
