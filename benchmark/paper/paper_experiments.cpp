@@ -2440,17 +2440,20 @@ struct Td_variant_rule
       const double l = SMI::internal::length(d);
       dir[i] = l > 0 ? d * (1.0 / l) : Vec3();
     }
-    // The partner of each p_i: its widest (smallest cosine).
-    const std::size_t wanted = 1;
+    // The partner of each p_i: its widest (smallest cosine; ties to the first).
     std::vector<std::pair<std::size_t, std::size_t>> pairs;
     for(std::size_t i = 0; i < k; ++i)
     {
       if(dir[i] == Vec3()) continue;
-      std::vector<std::pair<double, std::size_t>> by_cosine;
+      std::size_t widest = k;
+      double smallest = HUGE_VAL;
       for(std::size_t j = 0; j < k; ++j)
-        if(j != i && dir[j] != Vec3()) by_cosine.push_back({SMI::internal::dot(dir[i], dir[j]), j});
-      std::sort(by_cosine.begin(), by_cosine.end());
-      for(std::size_t t = 0; t < (std::min)(wanted, by_cosine.size()); ++t) pairs.push_back({i, by_cosine[t].second});
+      {
+        if(j == i || dir[j] == Vec3()) continue;
+        const double cosine = SMI::internal::dot(dir[i], dir[j]);
+        if(cosine < smallest) smallest = cosine, widest = j;
+      }
+      if(widest < k) pairs.push_back({i, widest});
     }
     if(variant == Td_variant::each_pair_once)
     {
