@@ -206,7 +206,7 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
     const std::size_t n = sequential.number_of_free_vertices();
     ASSERT_EQ(parallel.number_of_free_vertices(), n) << name;
     ASSERT_LT(n, num_vertices(m)) << name; // some vertices were dropped
-    std::size_t sliding = 0, diagonals = 0;
+    std::size_t sliding = 0, diagonals = 0, fans = 0;
     for(std::size_t slot = 0; slot < n; ++slot)
     {
       ASSERT_EQ(parallel.free_vertex(slot), sequential.free_vertex(slot)) << name << " " << slot;
@@ -227,13 +227,34 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
         diagonals += !edge_neighbour;
       }
       ASSERT_EQ(parallel.curve(slot), sequential.curve(slot)) << name << " " << slot;
-      const auto* a = parallel.star_places(slot);
-      const auto* b = sequential.star_places(slot);
-      ASSERT_EQ(a == nullptr, b == nullptr);
-      for(std::size_t j = 0; a && j < star.size(); ++j) ASSERT_EQ(a[j], b[j]);
+      ASSERT_EQ(parallel.has_star_places(slot), sequential.has_star_places(slot)) << name << " " << slot;
+      if(sequential.has_star_places(slot))
+      {
+        const auto a = parallel.star_places(slot), b = sequential.star_places(slot);
+        for(std::size_t j = 0; j < star.size(); ++j)
+        {
+          ASSERT_EQ(a[j], b[j]) << name << " " << slot;
+          // The places name the face's corners, in their order (stored or implied by a fan).
+          const auto corners = sequential.corners_of(star[j]);
+          for(std::size_t i = 0; i < 4; ++i)
+          {
+            if(i >= corners.size())
+            {
+              EXPECT_EQ(b[j][i], Compact::no_local_corner) << name << " " << slot;
+              continue;
+            }
+            const auto place = b[j][i];
+            const std::uint32_t at = place == 0 ? sequential.free_index(slot) : ring[place - 1];
+            ASSERT_EQ(at, corners[i]) << name << " " << slot << " face " << j << " corner " << i;
+          }
+        }
+        fans += sequential.star_places(slot).fan_size != 0;
+      }
       sliding += sequential.on_curve(slot);
     }
     EXPECT_GT(sliding, 0u) << name;
+    // Interior triangle vertices are fans, no quad vertex is one.
+    EXPECT_EQ(fans > 0, mp != &quads) << name;
     EXPECT_EQ(diagonals > 0, mp != &triangles) << name;
   }
 }

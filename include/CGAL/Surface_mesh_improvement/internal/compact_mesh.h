@@ -10,6 +10,7 @@
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <boost/container/small_vector.hpp>
 #include <boost/graph/graph_traits.hpp>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -117,6 +118,57 @@ public:
   using Local_corners = std::array<std::uint8_t, 4>;
   static constexpr std::uint8_t no_local_corner = 0xFF;
 
+  // How the places of a vertex's star faces are known (issue 6: memory).
+  enum Star_layout : std::uint8_t
+  {
+    FACE_RECORDS = 0, // not as places (a face of more than four corners, or a ring too large): read the faces
+    STORED = 1,       // one Local_corners per star entry
+    // A closed fan of at most `max_fan` triangles, in the order the walk around
+    // the vertex finds them: face j's places follow from j alone (fan_places()),
+    // and only where the vertex stands among the face's corners is stored, two
+    // bits per face. A closed triangle mesh then keeps no Local_corners at all.
+    FAN = 2
+  };
+  static constexpr std::size_t max_fan = 16;
+
+  // The places of the j-th face of a closed fan of n triangles, from the vertex
+  // on: walking around the vertex, face 0 finds ring entries 1 and 2, every
+  // later face one more, before the last face closes on entry 2.
+  static std::array<std::uint8_t, 2> fan_places(std::size_t j, std::size_t n)
+  {
+    if(j == 0) return {1, 2};
+    if(j + 1 == n) return {2, std::uint8_t(n)};
+    return {std::uint8_t(j + 2), std::uint8_t(j == 1 ? 1 : j + 1)};
+  }
+
+  // The places of the star faces of one vertex, stored or implied by its fan.
+  struct Star_places
+  {
+    const Local_corners* stored = nullptr; // STORED: one per star face
+    std::uint32_t rotations = 0;           // FAN: two bits per face, the vertex's index among its corners
+    std::uint32_t fan_size = 0;            // FAN: the number of faces; 0 otherwise
+
+    Local_corners operator[](std::size_t j) const
+    {
+      if(stored) return stored[j];
+      const std::array<std::uint8_t, 2> p = fan_places(j, fan_size);
+      const unsigned at = (rotations >> (2 * j)) & 3u;
+      Local_corners c;
+      c[at] = 0;
+      c[at == 2 ? 0 : at + 1] = p[0];
+      c[at == 0 ? 2 : at - 1] = p[1];
+      c[3] = no_local_corner;
+      return c;
+    }
+    // All of them: the stored ones, or those of the fan written to `buffer` (room for max_fan).
+    const Local_corners* all(Local_corners* buffer) const
+    {
+      if(stored) return stored;
+      for(std::size_t j = 0; j < fan_size; ++j) buffer[j] = (*this)[j];
+      return buffer;
+    }
+  };
+
   // What one walk around a vertex tells about its place on the surface.
   struct Vertex_kind
   {
@@ -133,8 +185,14 @@ public:
     // Per ring entry; empty while every ring entry so far is joined by an edge
     // (a triangle mesh), since then it would hold only ones (issue 6: memory).
     std::vector<std::uint8_t> joined_by_edge;
-    std::vector<Local_corners> star_corner;    // per star entry
-    std::vector<std::uint8_t> has_local_star;  // per slot: false when a star face or the ring is too large for places
+    // Per star entry from entry star_corner_first on (where the first STORED
+    // vertex begins); empty while every vertex so far is a FAN or FACE_RECORDS one.
+    std::vector<Local_corners> star_corner;
+    std::size_t star_corner_first = 0;
+    std::vector<std::uint8_t> layout;          // per slot, a Star_layout
+    std::size_t stored_vertices = 0;           // slots of layout STORED
+    // Per slot, for FAN vertices (see Star_layout); empty while there is none.
+    std::vector<std::uint32_t> fan_rotation;
     std::vector<vertex_descriptor> free_vertex;
     std::vector<std::uint32_t> free_index;
     // Per slot; empty while no vertex so far slides on a curve, for the same reason.
@@ -173,10 +231,9 @@ public:
       star.start.reserve(free_vertices + 1);
       ring.values.reserve(ring_entries);
       star.values.reserve(ring_entries);
-      star_corner.reserve(ring_entries);
       free_vertex.reserve(free_vertices);
       free_index.reserve(free_vertices);
-      has_local_star.reserve(free_vertices);
+      layout.reserve(free_vertices);
     }
 
     // Gives back the room reserved beyond the records (the reservation is an estimate).
@@ -185,7 +242,8 @@ public:
       for(auto* v : {&ring.start, &ring.values, &star.start, &star.values, &free_index}) v->shrink_to_fit();
       joined_by_edge.shrink_to_fit();
       star_corner.shrink_to_fit();
-      has_local_star.shrink_to_fit();
+      layout.shrink_to_fit();
+      fan_rotation.shrink_to_fit();
       free_vertex.shrink_to_fit();
       curve.shrink_to_fit();
     }
@@ -197,9 +255,13 @@ public:
       if(!joined_by_edge.empty()) joined_by_edge.resize(ring.start[slot]);
       ring.start.pop_back();
       star.values.resize(star.start[slot]);
-      star_corner.resize(star.start[slot]);
+      // Back to no stored places when the last vertex that needed them goes
+      // (a border vertex recorded, then found fixed, must not cost every later one).
+      if(layout.back() == STORED && --stored_vertices == 0) std::vector<Local_corners>().swap(star_corner);
+      if(!star_corner.empty()) star_corner.resize(star.start[slot] - star_corner_first);
       star.start.pop_back();
-      has_local_star.pop_back();
+      layout.pop_back();
+      if(!fan_rotation.empty()) fan_rotation.pop_back();
       free_vertex.pop_back();
       free_index.pop_back();
       if(!curve.empty()) curve.pop_back();
@@ -222,6 +284,22 @@ public:
         else curve.insert(curve.end(), more.free_vertex.size(), {no_slot, no_slot});
       }
       if(!more.curve.empty()) curve.insert(curve.end(), more.curve.begin(), more.curve.end());
+      // Entries of these records that `more`'s stored places must line up
+      // after, and the other way round, are never read: their layout says so.
+      if(!more.star_corner.empty())
+      {
+        if(star_corner.empty()) star_corner_first = star.values.size() + more.star_corner_first;
+        else star_corner.resize(star.values.size() + more.star_corner_first - star_corner_first);
+        star_corner.insert(star_corner.end(), more.star_corner.begin(), more.star_corner.end());
+      }
+      else if(!star_corner.empty())
+        star_corner.resize(star.values.size() + more.star.values.size() - star_corner_first);
+      if(fan_rotation.empty() != more.fan_rotation.empty())
+      {
+        if(fan_rotation.empty()) fan_rotation.assign(free_vertex.size(), 0);
+        else fan_rotation.insert(fan_rotation.end(), more.free_vertex.size(), 0);
+      }
+      if(!more.fan_rotation.empty()) fan_rotation.insert(fan_rotation.end(), more.fan_rotation.begin(), more.fan_rotation.end());
       const auto join_rows = [](Index_rows& to, const Index_rows& from) {
         const std::uint32_t offset = std::uint32_t(to.values.size());
         to.values.insert(to.values.end(), from.values.begin(), from.values.end());
@@ -230,8 +308,8 @@ public:
       join_rows(ring, more.ring);
       join_rows(star, more.star);
       const auto join = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
-      join(star_corner, more.star_corner);
-      join(has_local_star, more.has_local_star);
+      join(layout, more.layout);
+      stored_vertices += more.stored_vertices;
       join(free_vertex, more.free_vertex);
       join(free_index, more.free_index);
     }
@@ -378,16 +456,26 @@ public:
   {
     return position_[place == 0 ? r_.free_index[slot] : r_.ring.values[r_.ring.start[slot] + place - 1]];
   }
-  // The star faces' corners of `slot` as places, or null when they do not fit (see Local_corners).
-  const Local_corners* star_places(std::size_t slot) const
+  // Whether the star faces' corners of `slot` are known as places (see Star_layout).
+  bool has_star_places(std::size_t slot) const { return r_.layout[slot] != FACE_RECORDS; }
+  // The star faces' corners of `slot` as places; only when has_star_places(slot).
+  Star_places star_places(std::size_t slot) const
   {
-    return r_.has_local_star[slot] ? r_.star_corner.data() + r_.star.start[slot] : nullptr;
+    Star_places places;
+    if(r_.layout[slot] == FAN)
+    {
+      places.rotations = r_.fan_rotation[slot];
+      places.fan_size = r_.star.start[slot + 1] - r_.star.start[slot];
+    }
+    else
+      places.stored = r_.star_corner.data() + (r_.star.start[slot] - r_.star_corner_first);
+    return places;
   }
   // Signed quality along `n` of the `j`-th star face of `slot`, at the current positions.
   double star_face_quality(std::size_t slot, std::size_t j, const Vec3& n) const
   {
-    if(!r_.has_local_star[slot]) return signed_quality_of(r_.star.values[r_.star.start[slot] + j], n);
-    const Local_corners& lc = r_.star_corner[r_.star.start[slot] + j];
+    if(!has_star_places(slot)) return signed_quality_of(r_.star.values[r_.star.start[slot] + j], n);
+    const Local_corners lc = star_places(slot)[j];
     const Vec3 &a = patch_point(slot, lc[0]), &b = patch_point(slot, lc[1]), &c = patch_point(slot, lc[2]);
     if(lc[3] == no_local_corner) return triangle_signed_quality(a, b, c, n);
     return quad_signed_quality(a, b, c, patch_point(slot, lc[3]), n);
@@ -474,6 +562,10 @@ private:
     const std::uint32_t self = std::uint32_t(get(vim_, v));
     const std::size_t first = r.ring.values.size();
     bool local = true;
+    // This vertex's places, kept here until its layout is known.
+    boost::container::small_vector<Local_corners, max_fan> places;
+    std::uint32_t rotations = 0;
+    bool fan = true; // so far, a fan of triangles (see Star_layout)
     for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_))
     {
       if(is_curve_edge(h))
@@ -520,11 +612,39 @@ private:
         if(place >= no_local_corner) local = false;
         if(i < lc.size() && local) lc[i] = std::uint8_t(place);
       }
-      r.star_corner.push_back(lc);
+      const std::size_t j = places.size();
+      places.push_back(lc);
+      fan = fan && c.size() == 3 && j < max_fan;
+      if(fan) rotations |= std::uint32_t(from) << (2 * j);
     }
     r.ring.close_row();
     r.star.close_row();
-    r.has_local_star.push_back(local);
+    // A fan closes: n faces, n ring entries, and every face but the last in the
+    // shape of fan_places(j, n), the last in that of fan_places(n - 1, n).
+    const std::size_t n = places.size();
+    if(fan && local && n >= 3 && r.ring.values.size() - first == n)
+    {
+      for(std::size_t j = 0; fan && j < n; ++j)
+      {
+        const std::array<std::uint8_t, 2> p = fan_places(j, n);
+        const unsigned at = (rotations >> (2 * j)) & 3u;
+        fan = places[j][(at + 1) % 3] == p[0] && places[j][(at + 2) % 3] == p[1];
+      }
+    }
+    else
+      fan = false;
+    const std::size_t slot = r.free_vertex.size();
+    if(fan)
+    {
+      if(r.fan_rotation.empty()) r.fan_rotation.assign(slot, 0);
+      r.fan_rotation.push_back(rotations);
+    }
+    else if(!r.fan_rotation.empty())
+      r.fan_rotation.push_back(0);
+    if(!fan && local && r.star_corner.empty()) r.star_corner_first = r.star.values.size() - n;
+    if(!r.star_corner.empty() || (!fan && local)) r.star_corner.insert(r.star_corner.end(), places.begin(), places.end());
+    r.layout.push_back(fan ? FAN : local ? STORED : FACE_RECORDS);
+    r.stored_vertices += !fan && local;
     r.free_vertex.push_back(v);
     r.free_index.push_back(self);
     if(!r.curve.empty()) r.curve.push_back({no_slot, no_slot});

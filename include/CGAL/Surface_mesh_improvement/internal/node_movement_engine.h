@@ -351,18 +351,19 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   // The signed quality of every star face, kept up to date as vertices move:
   // a visit then only measures its star at the candidate position.
-  std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, 0.);
-  std::vector<char> in_star(quality.size(), 0);
+  // A face in no star keeps a NaN (a quality is never NaN: the kernels give 0
+  // for a non-finite one), which spares a per-face flag (issue 6: memory).
+  std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, std::nan(""));
   for(std::size_t slot = 0; slot < n_free && settings.use_safety_constraints; ++slot)
-    for(std::uint32_t f : cm.star(slot)) in_star[f] = 1;
+    for(std::uint32_t f : cm.star(slot)) quality[f] = 0;
   for_each_index(quality.size(), settings.parallel, [&](std::size_t f) {
-    if(in_star[f]) quality[f] = cm.signed_quality_of(std::uint32_t(f), reference[f]);
+    if(!std::isnan(quality[f])) quality[f] = cm.signed_quality_of(std::uint32_t(f), reference[f]);
   });
   auto mean_star_quality = [&]() {
     double sum = 0;
     std::size_t count = 0;
     for(std::size_t f = 0; f < quality.size(); ++f)
-      if(in_star[f])
+      if(!std::isnan(quality[f]))
       {
         sum += quality[f];
         ++count;
@@ -408,7 +409,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // `patch` holds the positions of the vertex's patch (see Compact_mesh::patch_point)
   // with the candidate at place 0, or is null to read them from the working copy.
   auto passes_quality_check = [&](std::uint32_t slot, const Index_span& star, const Vec3* patch,
-                                  Move_decision& decision, double* after) {
+                                  const typename Compact::Local_corners* places, Move_decision& decision, double* after) {
     decision.new_min_quality = HUGE_VAL;
     double old_sum = 0, new_sum = 0;
     // A star holding a non-positive face follows the strict rule whatever the
@@ -417,12 +418,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     // left folds in place (seen: 4 of 25 inverted faces left on a folded grid).
     const bool strict = settings.acceptance == Acceptance::STRICT || decision.old_min_quality <= 0;
     const double floor = strict ? decision.old_min_quality : (std::min)(decision.old_min_quality, relaxed_quality_floor);
-    const typename Compact::Local_corners* places = patch ? cm.star_places(slot) : nullptr;
     for(std::size_t j = 0; j < star.size(); ++j)
     {
       const std::uint32_t f = star[j];
       double q;
-      if(places)
+      if(patch)
       {
         const typename Compact::Local_corners& c = places[j];
         q = c[3] == Compact::no_local_corner
@@ -492,11 +492,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     after_buffer.resize(star.size(), boost::container::default_init); // uninitialised, on the stack up to 32
     double* after = after_buffer.data();
     Vec3* patch = nullptr;
-    if(settings.use_safety_constraints && ring.size() <= stack_patch && cm.star_places(slot))
+    if(settings.use_safety_constraints && ring.size() <= stack_patch && cm.has_star_places(slot))
     {
       patch = new(patch_on_stack) Vec3(decision.old_position);
       for(std::size_t k = 0; k < ring.size(); ++k) new(patch + k + 1) Vec3(cm.point(ring[k]));
     }
+    // The star faces' corners as places in the patch, read (or, for a fan, worked out) once per visit.
+    typename Compact::Local_corners fan_places[Compact::max_fan];
+    const typename Compact::Local_corners* places = patch ? cm.star_places(slot).all(fan_places) : nullptr;
     // Tries `target` and, with step control, points halfway there, a quarter...
     auto try_towards = [&](const Vec3& target) {
       const Vec3 step = target - decision.old_position;
@@ -516,7 +519,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           ++bounded;
           continue;
         }
-        if(!settings.use_safety_constraints || passes_quality_check(slot, star, patch, decision, after))
+        if(!settings.use_safety_constraints || passes_quality_check(slot, star, patch, places, decision, after))
         {
           decision.candidate = tried;
           decision.accepted = true;
@@ -550,7 +553,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         if(patch) patch[0] = tried;
         if(((bound_deviation || bound_normals) && !within_bounds(slot)) || !keeps_creases(slot)) break;
         Move_decision d = kept_decision;
-        if(!passes_quality_check(slot, star, patch, d, trial)) break;
+        if(!passes_quality_check(slot, star, patch, places, d, trial)) break;
         double sum = 0;
         for(std::size_t j = 0; j < star.size(); ++j) sum += trial[j];
         if(!(sum > best_sum)) break;
