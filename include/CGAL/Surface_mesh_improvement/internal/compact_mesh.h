@@ -439,6 +439,7 @@ public:
   Index_span star(std::size_t slot) const { return r_.star.row(slot); }
   Index_span corners_of(std::uint32_t f) const
   {
+    CGAL_precondition(!face_corners_released_);
     if(uniform_degree_ != 0)
     {
       const std::uint32_t* first = corner_.data() + std::size_t(uniform_degree_) * f;
@@ -505,7 +506,27 @@ public:
   std::size_t number_of_vertex_indices() const { return position_.size(); }
   std::size_t number_of_face_indices() const
   {
+    if(face_corners_released_) return face_count_after_release_;
     return uniform_degree_ != 0 ? corner_.size() / uniform_degree_ : corner_start_.size() - 1;
+  }
+
+  // Whether every free vertex's star faces are known as places (see Star_layout).
+  bool every_star_has_places() const
+  {
+    return std::find(r_.layout.begin(), r_.layout.end(), std::uint8_t(FACE_RECORDS)) == r_.layout.end();
+  }
+  // Gives back the corners of the faces (issue 6: memory). Afterwards only what
+  // reads rings, places and positions may be asked: not corners_of(),
+  // signed_quality_of(), vector_area_of(), nor star_normal() without reference
+  // normals. For a caller that has found every_star_has_places() and needs no
+  // face record any more (the engine, once the reference normals are known).
+  void release_face_corners()
+  {
+    CGAL_precondition(every_star_has_places());
+    face_count_after_release_ = number_of_face_indices();
+    std::vector<std::uint32_t>().swap(corner_);
+    std::vector<std::uint32_t>().swap(corner_start_);
+    face_corners_released_ = true;
   }
 
   // Signed quality of face `f` (by index) along the unit vector `n`.
@@ -540,6 +561,8 @@ private:
   // peak of a call, issue 6).
   std::vector<std::uint32_t> corner_start_, corner_;
   std::uint32_t uniform_degree_ = 0;
+  bool face_corners_released_ = false;
+  std::size_t face_count_after_release_ = 0;
   const std::vector<Vec3>* reference_normals_ = nullptr;
 
   void drop_corner_starts_if_uniform()

@@ -149,6 +149,21 @@ struct Has_projection<Rule, vertex_descriptor, Compact,
 {
 };
 
+// Whether a position rule reads the corners of faces (the Mesh_access API's
+// corners() and vector_area(), or star_normal() without reference normals).
+// A rule that states `static constexpr bool reads_face_corners = false` reads
+// rings, positions and, with the quality check on, star normals only; the
+// engine then gives the face records back once the check is set up.
+template <class Rule, class = void>
+struct Reads_face_corners : std::true_type
+{
+};
+template <class Rule>
+struct Reads_face_corners<Rule, std::void_t<decltype(Rule::reads_face_corners)>>
+  : std::integral_constant<bool, Rule::reads_face_corners>
+{
+};
+
 // The shared node-movement loop. Every smoother of the package is a position
 // rule run by this engine: the rule says where a vertex would like to go, the
 // engine decides whether it may. It works on a Compact_mesh built once per
@@ -349,16 +364,47 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return true;
   };
 
+  // Past this point the quality check and a rule that says so read no face
+  // record: with every star known as places, the corners of the faces go
+  // before the per-face and per-vertex state of the passes is allocated, so
+  // that they are not part of the peak memory of the call (issue 6).
+  if constexpr(!Reads_face_corners<PositionRule>::value)
+  {
+    if(settings.use_safety_constraints && !bound_normals && creases.empty() && cm.every_star_has_places())
+      cm.release_face_corners();
+  }
+
   // The signed quality of every star face, kept up to date as vertices move:
   // a visit then only measures its star at the candidate position.
   // A face in no star keeps a NaN (a quality is never NaN: the kernels give 0
   // for a non-finite one), which spares a per-face flag (issue 6: memory).
+  // Each star face is measured by one of its free corners, the one of the
+  // smallest slot, through its places: the same value as from its corners,
+  // and no two threads write one face.
   std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, std::nan(""));
-  for(std::size_t slot = 0; slot < n_free && settings.use_safety_constraints; ++slot)
-    for(std::uint32_t f : cm.star(slot)) quality[f] = 0;
-  for_each_index(quality.size(), settings.parallel, [&](std::size_t f) {
-    if(!std::isnan(quality[f])) quality[f] = cm.signed_quality_of(std::uint32_t(f), reference[f]);
-  });
+  if(settings.use_safety_constraints)
+    for_each_index(n_free, settings.parallel, [&](std::size_t slot) {
+      const Index_span star = cm.star(slot), ring = cm.ring(slot);
+      const bool places = cm.has_star_places(slot);
+      typename Compact::Local_corners fan_places[Compact::max_fan];
+      const typename Compact::Local_corners* corners = places ? cm.star_places(slot).all(fan_places) : nullptr;
+      for(std::size_t j = 0; j < star.size(); ++j)
+      {
+        bool first = true;
+        auto smaller_slot_at = [&](std::uint32_t w) {
+          const std::uint32_t other = cm.slot_of_index(w);
+          return w != cm.free_index(slot) && other != Compact::no_slot && other < slot;
+        };
+        if(corners)
+        {
+          for(std::uint8_t place : corners[j])
+            if(place != Compact::no_local_corner && place != 0 && smaller_slot_at(ring[place - 1])) first = false;
+        }
+        else
+          for(std::uint32_t w : cm.corners_of(star[j])) first = first && !smaller_slot_at(w);
+        if(first) quality[star[j]] = cm.star_face_quality(slot, j, reference[star[j]]);
+      }
+    });
   auto mean_star_quality = [&]() {
     double sum = 0;
     std::size_t count = 0;

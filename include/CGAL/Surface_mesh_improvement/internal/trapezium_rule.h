@@ -156,6 +156,8 @@ struct Trapezium_rule
 {
   double centroid_blend = 0;
   unsigned widest_partners = 1; // 1: the paper's rule; 2: see trapezium_position()
+  // It reads the ring's positions and the star normal, no face record (see Reads_face_corners).
+  static constexpr bool reads_face_corners = false;
 
   template <class vertex_descriptor, class Compact>
   bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
