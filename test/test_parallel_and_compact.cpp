@@ -16,6 +16,10 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/property_map/property_map.hpp>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <map>
+
 namespace SMI = CGAL::Surface_mesh_improvement;
 namespace params = CGAL::parameters;
 using namespace smi_test;
@@ -83,6 +87,57 @@ TEST(CompactEngine, SameResultAsAPlainWalkOverTheFaceGraph)
     for(auto slot : c) order.push_back(cm.free_vertex(slot));
   plain_td(plain, order, 4);
   EXPECT_EQ(positions(m), positions(plain));
+}
+
+// On a Surface_mesh of double points with its own maps the engine moves the
+// mesh's points in place (no working copy of them); elsewhere it works on a
+// copy. Both give the same positions, with removed vertices in the index range
+// too (their points are in the property array but in no ring).
+TEST(CompactEngine, PointsInPlaceGiveTheCopysResult)
+{
+  using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, std::declval<Mesh&>())),
+                                              decltype(get(CGAL::vertex_index, std::declval<Mesh&>())),
+                                              decltype(get(CGAL::face_index, std::declval<Mesh&>()))>;
+  static_assert(Compact::works_in_place, "a Surface_mesh of Epick points with its own maps is worked on in place");
+  Mesh m;
+  SMI::make_height_field_grid(16, SMI::cubic_surface_height, 0.3, 5, m);
+  // Isolated vertices before and among the grid's indices, some removed and not collected.
+  Mesh with_garbage;
+  std::vector<vertex_descriptor> extra;
+  for(int i = 0; i < 5; ++i) extra.push_back(with_garbage.add_vertex(Point(9, 9, i)));
+  CGAL::copy_face_graph(m, with_garbage);
+  for(int i = 0; i < 3; ++i) extra.push_back(with_garbage.add_vertex(Point(-9, 9, i)));
+  with_garbage.remove_vertex(extra[1]);
+  with_garbage.remove_vertex(extra[6]);
+  ASSERT_TRUE(with_garbage.has_garbage());
+  const auto isolated_before = [&] {
+    std::vector<Point> p;
+    for(auto v : extra)
+      if(!with_garbage.is_removed(v)) p.push_back(with_garbage.point(v));
+    return p;
+  }();
+
+  // The copy path: the same points behind a point map that is not the mesh's own property.
+  Mesh copied = with_garbage;
+  std::map<vertex_descriptor, Point> points;
+  for(auto v : vertices(copied)) points[v] = copied.point(v);
+  auto vpm = boost::make_assoc_property_map(points);
+
+  const auto in_place_report = SMI::trapezium_drawing(with_garbage, params::number_of_iterations(4));
+  const auto copy_report = SMI::trapezium_drawing(copied, params::number_of_iterations(4).vertex_point_map(vpm));
+  EXPECT_GT(in_place_report.number_of_moves(), 0u);
+  EXPECT_EQ(in_place_report.number_of_moves(), copy_report.number_of_moves());
+  std::size_t compared = 0;
+  for(auto v : vertices(with_garbage))
+  {
+    EXPECT_EQ(with_garbage.point(v), points[v]) << std::size_t(v);
+    ++compared;
+  }
+  EXPECT_EQ(compared, num_vertices(m) + extra.size() - 2);
+  std::vector<Point> isolated_after;
+  for(auto v : extra)
+    if(!with_garbage.is_removed(v)) isolated_after.push_back(with_garbage.point(v));
+  EXPECT_EQ(isolated_after, isolated_before);
 }
 
 TEST(CompactEngine, ColourClassesShareNoFace)

@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <boost/container/small_vector.hpp>
 #include <boost/graph/graph_traits.hpp>
+#include <CGAL/Surface_mesh/Surface_mesh.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -22,6 +23,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -49,6 +51,58 @@ struct Index_rows
   Index_span row(std::size_t r) const { return {values.data() + start[r], values.data() + start[r + 1]}; }
 };
 
+// Where the working positions of a Compact_mesh live, by vertex index.
+// In general: a copy, in one flat array, written back by the caller at the end.
+template <class PolygonMesh, class VertexPointMap, class VertexIndexMap, class = void>
+class Working_points
+{
+public:
+  static constexpr bool in_place = false;
+  Working_points(const PolygonMesh& pmesh, VertexPointMap vpm, VertexIndexMap vim)
+    : p_(index_bound(vertices(pmesh), vim))
+  {
+    for(auto v : vertices(pmesh)) p_[get(vim, v)] = to_vec3(get(vpm, v));
+  }
+  Vec3 read(std::size_t i) const { return p_[i]; }
+  void write(std::size_t i, const Vec3& q) { p_[i] = q; }
+  std::size_t size() const { return p_.size(); }
+
+private:
+  std::vector<Vec3> p_;
+};
+
+// A Surface_mesh point property of double coordinates, with the mesh's own
+// vertex indices, already is such an array: the positions are worked on in
+// place, which spares a copy of every point (issue 6: 24 bytes a vertex).
+// Reading a point gives the same doubles as the copy would hold; a vertex's
+// point changes only when the engine sets it, and a refused candidate puts
+// the old doubles back.
+template <class P, class VertexPointMap, class VertexIndexMap>
+class Working_points<
+  CGAL::Surface_mesh<P>, VertexPointMap, VertexIndexMap,
+  std::enable_if_t<std::is_same<VertexPointMap, typename CGAL::Surface_mesh<P>::template Property_map<
+                                                  typename CGAL::Surface_mesh<P>::Vertex_index, P>>::value &&
+                   std::is_same<VertexIndexMap, typename boost::property_map<CGAL::Surface_mesh<P>,
+                                                                             boost::vertex_index_t>::const_type>::value &&
+                   std::is_same<std::decay_t<decltype(std::declval<const P&>().x())>, double>::value>>
+{
+public:
+  static constexpr bool in_place = true;
+  Working_points(const CGAL::Surface_mesh<P>& pmesh, VertexPointMap vpm, VertexIndexMap)
+    : n_(pmesh.number_of_vertices() + pmesh.number_of_removed_vertices())
+  {
+    // Property arrays are std::vectors indexed by the vertex index: removed vertices included.
+    if(n_ > 0) p_ = &vpm[typename CGAL::Surface_mesh<P>::Vertex_index(0)];
+  }
+  Vec3 read(std::size_t i) const { return Vec3(p_[i].x(), p_[i].y(), p_[i].z()); }
+  void write(std::size_t i, const Vec3& q) { p_[i] = P(q.x, q.y, q.z); }
+  std::size_t size() const { return n_; }
+
+private:
+  P* p_ = nullptr;
+  std::size_t n_;
+};
+
 // The working copy the engine moves vertices in: positions in one flat array,
 // and the connectivity the smoothers need (neighbours, stars, face corners) as
 // index arrays built once per call. Reading flat arrays instead of circulating
@@ -68,10 +122,8 @@ public:
   using face_descriptor = typename GT::face_descriptor;
 
   Compact_mesh(const PolygonMesh& pmesh, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim)
-    : pmesh_(pmesh), vpm_(vpm), vim_(vim), fim_(fim)
+    : pmesh_(pmesh), vpm_(vpm), vim_(vim), fim_(fim), points_(pmesh, vpm, vim)
   {
-    position_.resize(index_bound(vertices(pmesh), vim));
-    for(vertex_descriptor v : vertices(pmesh)) position_[get(vim, v)] = to_vec3(get(vpm, v));
     const std::size_t face_count = index_bound(faces(pmesh), fim);
     // One walk when the faces come in index order (Surface_mesh, and every
     // index map CGAL initialises); otherwise count first, then fill.
@@ -181,7 +233,19 @@ public:
   // of vertices can fill records of its own, to be joined in order.
   struct Free_vertex_records
   {
-    Index_rows ring, star;
+    Index_rows ring;
+    // star.start is empty while every row has as many star entries as ring
+    // entries (a closed fan, or an interior quad-free vertex): ring.start then
+    // serves both (issue 6: memory). `unlike_rows` counts the rows that differ.
+    Index_rows star;
+    std::size_t unlike_rows = 0;
+    Free_vertex_records() { star.start.clear(); }
+
+    std::uint32_t star_begin(std::size_t slot) const { return star.start.empty() ? ring.start[slot] : star.start[slot]; }
+    Index_span star_row(std::size_t slot) const
+    {
+      return {star.values.data() + star_begin(slot), star.values.data() + star_begin(slot + 1)};
+    }
     // Per ring entry; empty while every ring entry so far is joined by an edge
     // (a triangle mesh), since then it would hold only ones (issue 6: memory).
     std::vector<std::uint8_t> joined_by_edge;
@@ -228,7 +292,6 @@ public:
     void reserve(std::size_t free_vertices, std::size_t ring_entries)
     {
       ring.start.reserve(free_vertices + 1);
-      star.start.reserve(free_vertices + 1);
       ring.values.reserve(ring_entries);
       star.values.reserve(ring_entries);
       free_vertex.reserve(free_vertices);
@@ -251,15 +314,22 @@ public:
     void drop_last()
     {
       const std::size_t slot = free_vertex.size() - 1;
+      const std::uint32_t star_first = star_begin(slot);
+      // Back to shared row starts, and to no stored places, when the last
+      // vertex that needed them goes (a border vertex recorded, then found
+      // fixed, must not cost every later one).
+      if(!star.start.empty())
+      {
+        const bool unlike = star.start[slot + 1] - star.start[slot] != ring.start[slot + 1] - ring.start[slot];
+        star.start.pop_back();
+        if(unlike && --unlike_rows == 0) std::vector<std::uint32_t>().swap(star.start);
+      }
       ring.values.resize(ring.start[slot]);
       if(!joined_by_edge.empty()) joined_by_edge.resize(ring.start[slot]);
       ring.start.pop_back();
-      star.values.resize(star.start[slot]);
-      // Back to no stored places when the last vertex that needed them goes
-      // (a border vertex recorded, then found fixed, must not cost every later one).
+      star.values.resize(star_first);
       if(layout.back() == STORED && --stored_vertices == 0) std::vector<Local_corners>().swap(star_corner);
-      if(!star_corner.empty()) star_corner.resize(star.start[slot] - star_corner_first);
-      star.start.pop_back();
+      if(!star_corner.empty()) star_corner.resize(star_first - star_corner_first);
       layout.pop_back();
       if(!fan_rotation.empty()) fan_rotation.pop_back();
       free_vertex.pop_back();
@@ -267,51 +337,106 @@ public:
       if(!curve.empty()) curve.pop_back();
     }
 
-    // Appends the rows of `more` after these.
-    void append(const Free_vertex_records& more)
+    // The rows of `parts`, one after the other, which are emptied. The arrays
+    // are joined one at a time, each part's given back once copied: at no
+    // moment are all the records held twice (issue 6: the peak memory of a
+    // parallel set-up).
+    static Free_vertex_records joined(std::vector<Free_vertex_records>& parts)
     {
-      // The lazy arrays are made whole on both sides when either holds one.
-      if(joined_by_edge.empty() != more.joined_by_edge.empty())
+      Free_vertex_records r;
+      std::size_t vertices = 0, ring_entries = 0, star_entries = 0;
+      for(const Free_vertex_records& p : parts)
       {
-        if(joined_by_edge.empty()) joined_by_edge.assign(ring.values.size(), 1);
-        else joined_by_edge.insert(joined_by_edge.end(), more.ring.values.size(), std::uint8_t(1));
+        vertices += p.free_vertex.size();
+        ring_entries += p.ring.values.size();
+        star_entries += p.star.values.size();
       }
-      if(!more.joined_by_edge.empty())
-        joined_by_edge.insert(joined_by_edge.end(), more.joined_by_edge.begin(), more.joined_by_edge.end());
-      if(curve.empty() != more.curve.empty())
-      {
-        if(curve.empty()) curve.assign(free_vertex.size(), {no_slot, no_slot});
-        else curve.insert(curve.end(), more.free_vertex.size(), {no_slot, no_slot});
-      }
-      if(!more.curve.empty()) curve.insert(curve.end(), more.curve.begin(), more.curve.end());
-      // Entries of these records that `more`'s stored places must line up
-      // after, and the other way round, are never read: their layout says so.
-      if(!more.star_corner.empty())
-      {
-        if(star_corner.empty()) star_corner_first = star.values.size() + more.star_corner_first;
-        else star_corner.resize(star.values.size() + more.star_corner_first - star_corner_first);
-        star_corner.insert(star_corner.end(), more.star_corner.begin(), more.star_corner.end());
-      }
-      else if(!star_corner.empty())
-        star_corner.resize(star.values.size() + more.star.values.size() - star_corner_first);
-      if(fan_rotation.empty() != more.fan_rotation.empty())
-      {
-        if(fan_rotation.empty()) fan_rotation.assign(free_vertex.size(), 0);
-        else fan_rotation.insert(fan_rotation.end(), more.free_vertex.size(), 0);
-      }
-      if(!more.fan_rotation.empty()) fan_rotation.insert(fan_rotation.end(), more.fan_rotation.begin(), more.fan_rotation.end());
-      const auto join_rows = [](Index_rows& to, const Index_rows& from) {
-        const std::uint32_t offset = std::uint32_t(to.values.size());
-        to.values.insert(to.values.end(), from.values.begin(), from.values.end());
-        for(std::size_t r = 1; r < from.start.size(); ++r) to.start.push_back(offset + from.start[r]);
+      const auto release = [](auto& v) { std::decay_t<decltype(v)>().swap(v); };
+      const auto join_rows = [&](Index_rows Free_vertex_records::*rows, std::size_t entries) {
+        Index_rows& to = r.*rows;
+        to.start.reserve(vertices + 1);
+        to.values.reserve(entries);
+        for(Free_vertex_records& p : parts)
+        {
+          Index_rows& from = p.*rows;
+          const std::uint32_t offset = std::uint32_t(to.values.size());
+          to.values.insert(to.values.end(), from.values.begin(), from.values.end());
+          for(std::size_t k = 1; k < from.start.size(); ++k) to.start.push_back(offset + from.start[k]);
+          release(from.start);
+          release(from.values);
+        }
       };
-      join_rows(ring, more.ring);
-      join_rows(star, more.star);
-      const auto join = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
-      join(layout, more.layout);
-      stored_vertices += more.stored_vertices;
-      join(free_vertex, more.free_vertex);
-      join(free_index, more.free_index);
+      // `count(p)` entries of part p; a lazy array (empty in a part that does
+      // not need it) is filled with `fill` there, unless every part's is empty.
+      const auto join = [&](auto Free_vertex_records::*field, auto count, auto fill) {
+        auto& to = r.*field;
+        bool any = false;
+        std::size_t total = 0;
+        for(const Free_vertex_records& p : parts)
+        {
+          any = any || !(p.*field).empty();
+          total += count(p);
+        }
+        if(!any) return;
+        to.reserve(total);
+        for(Free_vertex_records& p : parts)
+        {
+          auto& from = p.*field;
+          if(from.empty()) to.insert(to.end(), count(p), fill);
+          else to.insert(to.end(), from.begin(), from.end());
+          release(from);
+        }
+      };
+      const auto per_vertex = [](const Free_vertex_records& p) { return p.free_vertex.size(); };
+      const auto per_ring_entry = [](const Free_vertex_records& p) { return p.ring.values.size(); };
+      join(&Free_vertex_records::joined_by_edge, per_ring_entry, std::uint8_t(1));
+      // Stored places from the first part that has any on; the entries before a
+      // part's first stored one, and those of a part with none, are never read.
+      std::size_t star_before = 0;
+      for(Free_vertex_records& p : parts)
+      {
+        if(!p.star_corner.empty())
+        {
+          if(r.star_corner.empty()) r.star_corner_first = star_before + p.star_corner_first;
+          r.star_corner.resize(star_before + p.star_corner_first - r.star_corner_first);
+          r.star_corner.insert(r.star_corner.end(), p.star_corner.begin(), p.star_corner.end());
+        }
+        else if(!r.star_corner.empty())
+          r.star_corner.resize(star_before + p.star.values.size() - r.star_corner_first);
+        star_before += p.star.values.size();
+        release(p.star_corner);
+        r.stored_vertices += p.stored_vertices;
+      }
+      // Star rows before ring rows: a part with shared row starts lends its ring's.
+      bool shared = true;
+      for(const Free_vertex_records& p : parts)
+      {
+        shared = shared && p.star.start.empty();
+        r.unlike_rows += p.unlike_rows;
+      }
+      if(shared)
+      {
+        r.star.values.reserve(star_entries);
+        for(Free_vertex_records& p : parts)
+        {
+          r.star.values.insert(r.star.values.end(), p.star.values.begin(), p.star.values.end());
+          release(p.star.values);
+        }
+      }
+      else
+      {
+        for(Free_vertex_records& p : parts)
+          if(p.star.start.empty()) p.star.start = p.ring.start;
+        r.star.start.assign(1, 0);
+        join_rows(&Free_vertex_records::star, star_entries);
+      }
+      join_rows(&Free_vertex_records::ring, ring_entries);
+      join(&Free_vertex_records::layout, per_vertex, std::uint8_t(FACE_RECORDS));
+      join(&Free_vertex_records::fan_rotation, per_vertex, std::uint32_t(0));
+      join(&Free_vertex_records::free_vertex, per_vertex, vertex_descriptor());
+      join(&Free_vertex_records::free_index, per_vertex, std::uint32_t(0));
+      join(&Free_vertex_records::curve, per_vertex, std::array<std::uint32_t, 2>{no_slot, no_slot});
+      return r;
     }
   };
 
@@ -336,7 +461,7 @@ public:
   std::size_t add_and_classify(vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind)
   {
     record(r_, v, is_curve_edge, kind);
-    if(slot_of_index_.empty()) slot_of_index_.assign(position_.size(), no_slot);
+    if(slot_of_index_.empty()) slot_of_index_.assign(points_.size(), no_slot);
     slot_of_index_[r_.free_index.back()] = std::uint32_t(r_.free_vertex.size() - 1);
     return r_.free_vertex.size() - 1;
   }
@@ -384,20 +509,10 @@ public:
           const std::size_t first = c * chunk, last = (std::min)(n, first + chunk);
           parts[c].reserve(last - first, (last - first) * ring_entries_per_vertex);
           add_range(parts[c], first, last);
+          parts[c].shrink_to_fit(); // the slack of every part would be alive at once
         }
       });
-      std::size_t vertices = 0, entries = 0;
-      for(const Free_vertex_records& part : parts)
-      {
-        vertices += part.free_vertex.size();
-        entries += (std::max)(part.ring.values.size(), part.star.values.size());
-      }
-      r_.reserve(vertices, entries);
-      for(Free_vertex_records& part : parts)
-      {
-        r_.append(part);
-        part = Free_vertex_records(); // its memory back before the next is copied
-      }
+      r_ = Free_vertex_records::joined(parts);
     }
     else
 #endif
@@ -409,7 +524,7 @@ public:
       // would stay allocated for the whole call, at its peak (issue 6).
       r_.shrink_to_fit();
     }
-    slot_of_index_.assign(position_.size(), no_slot);
+    slot_of_index_.assign(points_.size(), no_slot);
     for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
   }
 
@@ -436,7 +551,7 @@ public:
   std::uint32_t free_index(std::size_t slot) const { return r_.free_index[slot]; }
   Index_span ring(std::size_t slot) const { return r_.ring.row(slot); }
   bool joined_by_edge(std::size_t slot, std::size_t k) const { return r_.joined(r_.ring.start[slot] + k); }
-  Index_span star(std::size_t slot) const { return r_.star.row(slot); }
+  Index_span star(std::size_t slot) const { return r_.star_row(slot); }
   Index_span corners_of(std::uint32_t f) const
   {
     CGAL_precondition(!face_corners_released_);
@@ -447,15 +562,17 @@ public:
     }
     return {corner_.data() + corner_start_[f], corner_.data() + corner_start_[f + 1]};
   }
-  const Vec3& point(std::uint32_t i) const { return position_[i]; }
-  void set_point(std::uint32_t i, const Vec3& p) { position_[i] = p; }
+  Vec3 point(std::uint32_t i) const { return points_.read(i); }
+  void set_point(std::uint32_t i, const Vec3& p) { points_.write(i, p); }
+  // Whether set_point() changes the mesh's own points (see Working_points).
+  static constexpr bool works_in_place = Working_points<PolygonMesh, VertexPointMap, VertexIndexMap>::in_place;
 
   // The patch of a free vertex: place 0 is the vertex, place 1 + k is ring(slot)[k].
   // Its star faces' corners are stored as places, so that the quality check of a
   // visit reads no face records: the hot loop of every quality-checked smoother.
-  const Vec3& patch_point(std::size_t slot, std::size_t place) const
+  Vec3 patch_point(std::size_t slot, std::size_t place) const
   {
-    return position_[place == 0 ? r_.free_index[slot] : r_.ring.values[r_.ring.start[slot] + place - 1]];
+    return point(place == 0 ? r_.free_index[slot] : r_.ring.values[r_.ring.start[slot] + place - 1]);
   }
   // Whether the star faces' corners of `slot` are known as places (see Star_layout).
   bool has_star_places(std::size_t slot) const { return r_.layout[slot] != FACE_RECORDS; }
@@ -466,16 +583,16 @@ public:
     if(r_.layout[slot] == FAN)
     {
       places.rotations = r_.fan_rotation[slot];
-      places.fan_size = r_.star.start[slot + 1] - r_.star.start[slot];
+      places.fan_size = r_.star_begin(slot + 1) - r_.star_begin(slot);
     }
     else
-      places.stored = r_.star_corner.data() + (r_.star.start[slot] - r_.star_corner_first);
+      places.stored = r_.star_corner.data() + (r_.star_begin(slot) - r_.star_corner_first);
     return places;
   }
   // Signed quality along `n` of the `j`-th star face of `slot`, at the current positions.
   double star_face_quality(std::size_t slot, std::size_t j, const Vec3& n) const
   {
-    if(!has_star_places(slot)) return signed_quality_of(r_.star.values[r_.star.start[slot] + j], n);
+    if(!has_star_places(slot)) return signed_quality_of(r_.star.values[r_.star_begin(slot) + j], n);
     const Local_corners lc = star_places(slot)[j];
     const Vec3 &a = patch_point(slot, lc[0]), &b = patch_point(slot, lc[1]), &c = patch_point(slot, lc[2]);
     if(lc[3] == no_local_corner) return triangle_signed_quality(a, b, c, n);
@@ -500,10 +617,10 @@ public:
   {
     const Index_span c = corners_of(f);
     Vec3 n;
-    for(std::size_t i = 0; i < c.size(); ++i) n += cross(position_[c[i]], position_[c[(i + 1) % c.size()]]);
+    for(std::size_t i = 0; i < c.size(); ++i) n += cross(point(c[i]), point(c[(i + 1) % c.size()]));
     return n;
   }
-  std::size_t number_of_vertex_indices() const { return position_.size(); }
+  std::size_t number_of_vertex_indices() const { return points_.size(); }
   std::size_t number_of_face_indices() const
   {
     if(face_corners_released_) return face_count_after_release_;
@@ -533,19 +650,19 @@ public:
   double signed_quality_of(std::uint32_t f, const Vec3& n) const
   {
     const Index_span c = corners_of(f);
-    if(c.size() == 3) return triangle_signed_quality(position_[c[0]], position_[c[1]], position_[c[2]], n);
-    return quad_signed_quality(position_[c[0]], position_[c[1]], position_[c[2]], position_[c[3]], n);
+    if(c.size() == 3) return triangle_signed_quality(point(c[0]), point(c[1]), point(c[2]), n);
+    return quad_signed_quality(point(c[0]), point(c[1]), point(c[2]), point(c[3]), n);
   }
 
   // --- the Mesh_access API, over the working positions ---
   const PolygonMesh& mesh() const { return pmesh_; }
   std::uint32_t index(vertex_descriptor v) const { return std::uint32_t(get(vim_, v)); }
-  Vec3 position(vertex_descriptor v) const { return position_[get(vim_, v)]; }
+  Vec3 position(vertex_descriptor v) const { return point(std::uint32_t(get(vim_, v))); }
   std::size_t degree(face_descriptor f) const { return corners_of(std::uint32_t(get(fim_, f))).size(); }
   void corners(face_descriptor f, Corner_list& out) const
   {
     out.clear();
-    for(std::uint32_t i : corners_of(std::uint32_t(get(fim_, f)))) out.push_back(position_[i]);
+    for(std::uint32_t i : corners_of(std::uint32_t(get(fim_, f)))) out.push_back(point(i));
   }
   Vec3 vector_area(face_descriptor f) const { return vector_area_of(std::uint32_t(get(fim_, f))); }
 
@@ -554,7 +671,7 @@ private:
   VertexPointMap vpm_;
   VertexIndexMap vim_;
   FaceIndexMap fim_;
-  std::vector<Vec3> position_;
+  Working_points<PolygonMesh, VertexPointMap, VertexIndexMap> points_;
   // Face f's corners are corner_[corner_start_[f] .. corner_start_[f + 1]), or,
   // when every face index has the same number of corners, corner_[d f .. d f + d)
   // with d = uniform_degree_ and no corner_start_ (4 bytes a face less at the
@@ -641,10 +758,18 @@ private:
       if(fan) rotations |= std::uint32_t(from) << (2 * j);
     }
     r.ring.close_row();
-    r.star.close_row();
     // A fan closes: n faces, n ring entries, and every face but the last in the
     // shape of fan_places(j, n), the last in that of fan_places(n - 1, n).
-    const std::size_t n = places.size();
+    const std::size_t n = places.size(); // the star entries of this vertex
+    const bool unlike = n != r.ring.values.size() - first;
+    if(!r.star.start.empty())
+      r.star.start.push_back(std::uint32_t(r.star.values.size()));
+    else if(unlike)
+    {
+      r.star.start.assign(r.ring.start.begin(), r.ring.start.end() - 1); // the rows so far are alike
+      r.star.start.push_back(std::uint32_t(r.star.values.size()));
+    }
+    r.unlike_rows += unlike;
     if(fan && local && n >= 3 && r.ring.values.size() - first == n)
     {
       for(std::size_t j = 0; fan && j < n; ++j)

@@ -168,7 +168,7 @@ struct Trapezium_rule
       const Compact& mesh;
       Index_span ring;
       std::size_t size() const { return ring.size(); }
-      const Vec3& operator[](std::size_t i) const { return mesh.point(ring[i]); }
+      Vec3 operator[](std::size_t i) const { return mesh.point(ring[i]); }
     };
     const std::size_t slot = mesh.slot_of(v);
     const Vec3 p0 = mesh.position(v);
