@@ -33,7 +33,9 @@ void plain_td(Mesh& m, const std::vector<vertex_descriptor>& order, std::size_t 
 {
   const auto vpm = get(CGAL::vertex_point, m);
   const SMI::internal::Mesh_access<Mesh, decltype(vpm)> access(m, vpm);
-  const auto reference = SMI::internal::compute_reference_normals(m, vpm, get(CGAL::face_index, m)).normal_of_face;
+  // The engine keeps its reference normals in single precision: so does this walk.
+  const auto reference =
+    SMI::internal::compute_reference_normals<SMI::internal::Vec3f>(m, vpm, get(CGAL::face_index, m)).normal_of_face;
   std::vector<vertex_descriptor> ring;
   std::vector<face_descriptor> star;
   for(std::size_t pass = 0; pass < passes; ++pass)

@@ -602,13 +602,13 @@ public:
   // The reference normals of the quality check (unit, by face index), once the
   // engine has computed them; none without the check. star_normal() measures
   // in their frame, so that a rule's tangent plane is the one the check uses.
-  void set_reference_normals(const std::vector<Vec3>* normals) { reference_normals_ = normals; }
+  void set_reference_normals(const std::vector<Vec3f>* normals) { reference_normals_ = normals; }
   // The unit normal of the star of `slot`: its mean reference normal (robust
   // to a folded face), or the direction of its vector area without them.
   Vec3 star_normal(std::size_t slot) const
   {
     Vec3 n;
-    for(std::uint32_t f : star(slot)) n += reference_normals_ ? (*reference_normals_)[f] : vector_area_of(f);
+    for(std::uint32_t f : star(slot)) n += reference_normals_ ? Vec3((*reference_normals_)[f]) : vector_area_of(f);
     return normalized(n);
   }
 
@@ -680,7 +680,7 @@ private:
   std::uint32_t uniform_degree_ = 0;
   bool face_corners_released_ = false;
   std::size_t face_count_after_release_ = 0;
-  const std::vector<Vec3>* reference_normals_ = nullptr;
+  const std::vector<Vec3f>* reference_normals_ = nullptr;
 
   void drop_corner_starts_if_uniform()
   {

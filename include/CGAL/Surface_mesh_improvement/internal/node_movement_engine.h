@@ -248,7 +248,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   report.number_of_free_vertices = n_free;
   if(n_free == 0 || settings.number_of_iterations == 0) return report;
 
-  std::vector<Vec3> reference;
+  // In single precision: a frame for the sign, needed for a whole call, one per face (issue 6: memory).
+  std::vector<Vec3f> reference;
   if(settings.use_safety_constraints)
   {
     // Throw before anything has moved.
@@ -258,7 +259,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           throw std::invalid_argument("Surface_mesh_improvement: face " + std::to_string(f) + " has " +
                                       std::to_string(cm.corners_of(f).size()) +
                                       " sides; only triangles and quadrilaterals have a signed quality");
-    reference = compute_reference_normals_of_copy(pmesh, cm, fim, settings.parallel).normal_of_face;
+    reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, settings.parallel).normal_of_face;
     cm.set_reference_normals(&reference);
   }
 

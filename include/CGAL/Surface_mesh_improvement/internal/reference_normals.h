@@ -30,11 +30,14 @@ constexpr double sound_face_min_quality = 0.01;
 // taken to lie in one plane.
 constexpr double planarity_tolerance = 1e-9;
 
-struct Reference_normals
+// `Normal` is Vec3, or Vec3f where they are kept for a whole call (the engine).
+template <class Normal>
+struct Reference_normals_of
 {
-  std::vector<Vec3> normal_of_face; // unit vectors, indexed by the face index map
-  bool plane_mesh = false;          // true when one plane normal serves every face
+  std::vector<Normal> normal_of_face; // unit vectors, indexed by the face index map
+  bool plane_mesh = false;            // true when one plane normal serves every face
 };
+using Reference_normals = Reference_normals_of<Vec3>;
 
 // The reference direction of the signed quality, computed once from the input
 // positions (see the user manual, "The sign of the quality"):
@@ -44,14 +47,14 @@ struct Reference_normals
 //    never turn over), and a folded or degenerate input face takes the
 //    area-weighted normal of the sound faces sharing a vertex with it, so that it
 //    reads as negative and can be untangled.
-template <class PolygonMesh, class Compact, class FaceIndexMap>
-Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm, FaceIndexMap fim,
-                                                    bool parallel = false)
+template <class Normal = Vec3, class PolygonMesh, class Compact, class FaceIndexMap>
+Reference_normals_of<Normal> compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm,
+                                                               FaceIndexMap fim, bool parallel = false)
 {
   // Everything but the face adjacency is read from the flat arrays of `cm`.
   const std::size_t face_count = cm.number_of_face_indices();
-  Reference_normals result;
-  result.normal_of_face.assign(face_count, Vec3());
+  Reference_normals_of<Normal> result;
+  result.normal_of_face.assign(face_count, Normal());
 
   // The unit normals go straight into the result (a sound face keeps its own);
   // the vector areas are recomputed where needed, for the rare unsound faces:
@@ -59,7 +62,7 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
   // memory a call needs. The total area is summed by blocks of faces, then
   // block after block, so that it does not depend on the thread count.
   // (Face indices that are no face have no corners: zero area.)
-  std::vector<Vec3>& unit = result.normal_of_face;
+  std::vector<Normal>& unit = result.normal_of_face;
   constexpr std::size_t block = 4096;
   std::vector<Vec3> block_area((face_count + block - 1) / block);
   for_each_index(block_area.size(), parallel, [&](std::size_t b) {
@@ -67,7 +70,7 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
     for(std::size_t i = b * block; i < (std::min)(face_count, (b + 1) * block); ++i)
     {
       const Vec3 area = cm.vector_area_of(std::uint32_t(i));
-      unit[i] = normalized(area);
+      unit[i] = Normal(normalized(area));
       sum += area;
     }
     block_area[b] = sum;
@@ -92,7 +95,7 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
       max_offset = std::max(max_offset, std::abs(dot(cm.point(cm.index(v)) - origin, plane_normal)));
     if(max_offset <= planarity_tolerance * length(hi - lo))
     {
-      std::fill(result.normal_of_face.begin(), result.normal_of_face.end(), plane_normal);
+      std::fill(result.normal_of_face.begin(), result.normal_of_face.end(), Normal(plane_normal));
       result.plane_mesh = true;
       return result;
     }
@@ -103,12 +106,12 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
   for(auto f : faces(pmesh))
   {
     const std::uint32_t i = std::uint32_t(get(fim, f));
-    const Vec3& n = unit[i];
+    const Vec3 n = unit[i];
     if(n == Vec3() || cm.signed_quality_of(i, n) < sound_face_min_quality) continue;
     Vec3 neighbours;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
       if(!is_border(opposite(h, pmesh), pmesh))
-        neighbours += unit[get(fim, face(opposite(h, pmesh), pmesh))];
+        neighbours += Vec3(unit[get(fim, face(opposite(h, pmesh), pmesh))]);
     sound[i] = dot(n, neighbours) >= 0;
   }
 
@@ -132,19 +135,19 @@ Reference_normals compute_reference_normals_of_copy(const PolygonMesh& pmesh, co
     Vec3 n = normalized(from_sound);
     if(n == Vec3()) n = normalized(from_all);
     if(n == Vec3()) n = normalized(cm.vector_area_of(std::uint32_t(i)));
-    result.normal_of_face[i] = n;
+    result.normal_of_face[i] = Normal(n);
   }
   return result;
 }
 
 // The same, for a mesh without a working copy: builds the flat arrays first.
 // (One thread: the callers outside the engine are measures, not hot loops.)
-template <class PolygonMesh, class VertexPointMap, class FaceIndexMap>
-Reference_normals compute_reference_normals(const PolygonMesh& pmesh, VertexPointMap vpm, FaceIndexMap fim)
+template <class Normal = Vec3, class PolygonMesh, class VertexPointMap, class FaceIndexMap>
+Reference_normals_of<Normal> compute_reference_normals(const PolygonMesh& pmesh, VertexPointMap vpm, FaceIndexMap fim)
 {
   auto vim = CGAL::get_initialized_vertex_index_map(pmesh, CGAL::parameters::default_values());
   const Compact_mesh<PolygonMesh, VertexPointMap, decltype(vim), FaceIndexMap> cm(pmesh, vpm, vim, fim);
-  return compute_reference_normals_of_copy(pmesh, cm, fim);
+  return compute_reference_normals_of_copy<Normal>(pmesh, cm, fim);
 }
 
 } // namespace internal

@@ -30,6 +30,17 @@ struct Vec3
   bool operator!=(const Vec3& o) const { return !(*this == o); }
 };
 
+// A unit vector kept for a whole call in single precision (the reference
+// normals of the quality check: one per face, issue 6). It is read as a Vec3.
+struct Vec3f
+{
+  float x = 0, y = 0, z = 0;
+
+  Vec3f() = default;
+  explicit Vec3f(const Vec3& v) : x(float(v.x)), y(float(v.y)), z(float(v.z)) {}
+  operator Vec3() const { return {double(x), double(y), double(z)}; }
+};
+
 inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 inline Vec3 cross(const Vec3& a, const Vec3& b)
