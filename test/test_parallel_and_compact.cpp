@@ -238,18 +238,35 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
     }
     for(auto f : upper) CGAL::Euler::split_face(halfedge(f, mixed), next(next(halfedge(f, mixed), mixed), mixed), mixed);
   }
-  for(Mesh* mp : {&triangles, &quads, &mixed})
+  // And triangles whose only curves are two short feature lines, at the lowest
+  // and the highest indices (in the last and the first chunk), and border
+  // vertices kept only among the lowest indices (the last chunk): the middle
+  // chunk has no sliding vertex and no vertex whose star and ring differ in
+  // size, so those arrays are lazy there and not in the others.
+  Mesh sparse = triangles;
+  for(Mesh* mp : {&triangles, &quads, &mixed, &sparse})
   {
     Mesh& m = *mp;
-    const char* name = mp == &triangles ? "triangles" : mp == &quads ? "quads" : "mixed";
+    const bool is_sparse = mp == &sparse;
+    const char* name = mp == &triangles ? "triangles" : mp == &quads ? "quads" : mp == &mixed ? "mixed" : "sparse";
     ASSERT_GT(num_vertices(m), 2 * 8192u);
     auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
-    for(auto e : edges(m)) feature[e] = std::size_t(e) % 7 == 0;
+    const std::size_t n_vertices = num_vertices(m);
+    for(auto e : edges(m))
+    {
+      const std::size_t a = source(halfedge(e, m), m), b = target(halfedge(e, m), m);
+      feature[e] = is_sparse ? (a < 300 && b < 300 && a + 1 == b) || (a + 300 > n_vertices && b == a + 1)
+                             : std::size_t(e) % 7 == 0;
+    }
     using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
                                                 decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
-    const auto is_curve_edge = [&](Mesh::Halfedge_index h) { return feature[edge(h, m)] || is_border_edge(h, m); };
-    // Keeps surface vertices and the vertices of exactly two curve edges, sliding.
-    const auto keep = [](vertex_descriptor, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>& curve) {
+    const auto is_curve_edge = [&](Mesh::Halfedge_index h) {
+      return feature[edge(h, m)] || (!is_sparse && is_border_edge(h, m));
+    };
+    // Keeps surface vertices and the vertices of exactly two curve edges, sliding
+    // (the sparse mesh: only its border vertices of the lowest indices).
+    const auto keep = [&](vertex_descriptor v, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>& curve) {
+      if(is_sparse && kind.on_border && std::size_t(v) >= 300) return false;
       if(kind.curve_edges == 2) curve = {kind.curve[0], kind.curve[1]};
       return kind.curve_edges == 0 || kind.curve_edges == 2;
     };
@@ -312,7 +329,7 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
     EXPECT_GT(sliding, 0u) << name;
     // Interior triangle vertices are fans, no quad vertex is one.
     EXPECT_EQ(fans > 0, mp != &quads) << name;
-    EXPECT_EQ(diagonals > 0, mp != &triangles) << name;
+    EXPECT_EQ(diagonals > 0, mp == &quads || mp == &mixed) << name;
   }
 }
 #endif

@@ -12,7 +12,6 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <boost/container/small_vector.hpp>
 #include <boost/graph/graph_traits.hpp>
-#include <CGAL/Surface_mesh/Surface_mesh.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -23,10 +22,14 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <type_traits>
 #include <vector>
 
 namespace CGAL {
+template <typename P>
+class Surface_mesh; // (see Working_points)
+
 namespace Surface_mesh_improvement {
 namespace internal {
 
@@ -366,29 +369,31 @@ public:
           release(from.values);
         }
       };
-      // `count(p)` entries of part p; a lazy array (empty in a part that does
+      // The sizes of every part, taken before any of its arrays is given back.
+      std::vector<std::size_t> part_vertices, part_ring_entries;
+      for(const Free_vertex_records& p : parts)
+      {
+        part_vertices.push_back(p.free_vertex.size());
+        part_ring_entries.push_back(p.ring.values.size());
+      }
+      // counts[c] entries of part c; a lazy array (empty in a part that does
       // not need it) is filled with `fill` there, unless every part's is empty.
-      const auto join = [&](auto Free_vertex_records::*field, auto count, auto fill) {
+      const auto join = [&](auto Free_vertex_records::*field, const std::vector<std::size_t>& counts, auto fill) {
         auto& to = r.*field;
         bool any = false;
-        std::size_t total = 0;
-        for(const Free_vertex_records& p : parts)
-        {
-          any = any || !(p.*field).empty();
-          total += count(p);
-        }
+        for(const Free_vertex_records& p : parts) any = any || !(p.*field).empty();
         if(!any) return;
-        to.reserve(total);
-        for(Free_vertex_records& p : parts)
+        to.reserve(std::accumulate(counts.begin(), counts.end(), std::size_t(0)));
+        for(std::size_t c = 0; c < parts.size(); ++c)
         {
-          auto& from = p.*field;
-          if(from.empty()) to.insert(to.end(), count(p), fill);
+          auto& from = parts[c].*field;
+          if(from.empty()) to.insert(to.end(), counts[c], fill);
           else to.insert(to.end(), from.begin(), from.end());
           release(from);
         }
       };
-      const auto per_vertex = [](const Free_vertex_records& p) { return p.free_vertex.size(); };
-      const auto per_ring_entry = [](const Free_vertex_records& p) { return p.ring.values.size(); };
+      const std::vector<std::size_t>& per_vertex = part_vertices;
+      const std::vector<std::size_t>& per_ring_entry = part_ring_entries;
       join(&Free_vertex_records::joined_by_edge, per_ring_entry, std::uint8_t(1));
       // Stored places from the first part that has any on; the entries before a
       // part's first stored one, and those of a part with none, are never read.
@@ -397,7 +402,11 @@ public:
       {
         if(!p.star_corner.empty())
         {
-          if(r.star_corner.empty()) r.star_corner_first = star_before + p.star_corner_first;
+          if(r.star_corner.empty())
+          {
+            r.star_corner_first = star_before + p.star_corner_first;
+            r.star_corner.reserve(star_entries - r.star_corner_first);
+          }
           r.star_corner.resize(star_before + p.star_corner_first - r.star_corner_first);
           r.star_corner.insert(r.star_corner.end(), p.star_corner.begin(), p.star_corner.end());
         }
@@ -512,6 +521,8 @@ public:
           parts[c].shrink_to_fit(); // the slack of every part would be alive at once
         }
       });
+      // Records added before this call come first.
+      if(!r_.free_vertex.empty()) parts.insert(parts.begin(), std::move(r_));
       r_ = Free_vertex_records::joined(parts);
     }
     else
@@ -585,7 +596,7 @@ public:
       places.rotations = r_.fan_rotation[slot];
       places.fan_size = r_.star_begin(slot + 1) - r_.star_begin(slot);
     }
-    else
+    else if(r_.star_begin(slot + 1) > r_.star_begin(slot)) // (a star of no face may come before star_corner_first)
       places.stored = r_.star_corner.data() + (r_.star_begin(slot) - r_.star_corner_first);
     return places;
   }

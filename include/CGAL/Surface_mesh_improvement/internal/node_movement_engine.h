@@ -167,7 +167,9 @@ struct Reads_face_corners<Rule, std::void_t<decltype(Rule::reads_face_corners)>>
 // The shared node-movement loop. Every smoother of the package is a position
 // rule run by this engine: the rule says where a vertex would like to go, the
 // engine decides whether it may. It works on a Compact_mesh built once per
-// call and writes the moved positions back through the point map at the end.
+// call and writes the moved positions back through the point map at the end
+// (on a Surface_mesh of double points it works on the mesh's points in place:
+// see Working_points in compact_mesh.h).
 //
 // Which vertices move: those of the caller's range that are not constrained,
 // not isolated, and not on the border (unless `slide_border`); a vertex on
@@ -493,7 +495,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   // Visits one free vertex; returns +1 when it moved, -1 when it was refused, 0 otherwise.
   // `halved` and `bounded` count moves kept at a shortened step and candidates refused by the bounds.
-  auto decide = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
+  auto decide_unguarded = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
     const vertex_descriptor v = cm.free_vertex(slot);
     const std::uint32_t self = cm.free_index(slot);
     Move_decision decision;
@@ -643,6 +645,23 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return decision.accepted ? 1 : -1;
   };
 
+  // A visit that throws (a rule, a bound, an allocation) puts the vertex back
+  // where it was: with the points worked on in place, a candidate under test
+  // would otherwise be left in the caller's mesh.
+  auto decide = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
+    const std::uint32_t self = cm.free_index(slot);
+    const Vec3 before = cm.point(self);
+    try
+    {
+      return decide_unguarded(slot, halved, bounded);
+    }
+    catch(...)
+    {
+      cm.set_point(self, before);
+      throw;
+    }
+  };
+
   auto visit = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
     if(!may_skip) return decide(slot, halved, bounded);
     Settled& state = settled[slot];
@@ -745,7 +764,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     if(!report.interrupted && settings.callback)
     {
       // At the end of a pass the mesh holds the current positions, so that the
-      // callback can look at it; calls within a pass see it as of the last pass end.
+      // callback can look at it; calls within a pass see it as of the last pass
+      // end, or, when the points are worked on in place, as of that moment.
       write_back();
       if(!settings.callback(double(pass + 1) / double(settings.number_of_iterations)))
         report.interrupted = pass + 1 < settings.number_of_iterations;

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -30,7 +31,12 @@ constexpr double sound_face_min_quality = 0.01;
 // taken to lie in one plane.
 constexpr double planarity_tolerance = 1e-9;
 
-// `Normal` is Vec3, or Vec3f where they are kept for a whole call (the engine).
+// `Normal` is Vec3, or Vec3f where they are kept for a whole call (the
+// smoothers, issue 6: one per face). The directions are those of unit vectors
+// rounded to single precision either way (as Vec3, normalized again in double
+// precision, which keeps the direction to the last bit of a double), so that
+// the measures take the frame the quality check of the smoothers used: a face
+// positive for one is positive for the other.
 template <class Normal>
 struct Reference_normals_of
 {
@@ -47,12 +53,14 @@ using Reference_normals = Reference_normals_of<Vec3>;
 //    never turn over), and a folded or degenerate input face takes the
 //    area-weighted normal of the sound faces sharing a vertex with it, so that it
 //    reads as negative and can be untangled.
-template <class Normal = Vec3, class PolygonMesh, class Compact, class FaceIndexMap>
-Reference_normals_of<Normal> compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm,
-                                                               FaceIndexMap fim, bool parallel = false)
+template <class PolygonMesh, class Compact, class FaceIndexMap>
+Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const PolygonMesh& pmesh, const Compact& cm,
+                                                                       FaceIndexMap fim, bool parallel)
 {
+  using Normal = Vec3f;
   // Everything but the face adjacency is read from the flat arrays of `cm`.
   const std::size_t face_count = cm.number_of_face_indices();
+  const auto stored = [](const Vec3& n) { return Vec3f(n); }; // rounded to single precision
   Reference_normals_of<Normal> result;
   result.normal_of_face.assign(face_count, Normal());
 
@@ -70,7 +78,7 @@ Reference_normals_of<Normal> compute_reference_normals_of_copy(const PolygonMesh
     for(std::size_t i = b * block; i < (std::min)(face_count, (b + 1) * block); ++i)
     {
       const Vec3 area = cm.vector_area_of(std::uint32_t(i));
-      unit[i] = Normal(normalized(area));
+      unit[i] = stored(normalized(area));
       sum += area;
     }
     block_area[b] = sum;
@@ -95,7 +103,7 @@ Reference_normals_of<Normal> compute_reference_normals_of_copy(const PolygonMesh
       max_offset = std::max(max_offset, std::abs(dot(cm.point(cm.index(v)) - origin, plane_normal)));
     if(max_offset <= planarity_tolerance * length(hi - lo))
     {
-      std::fill(result.normal_of_face.begin(), result.normal_of_face.end(), Normal(plane_normal));
+      std::fill(result.normal_of_face.begin(), result.normal_of_face.end(), stored(plane_normal));
       result.plane_mesh = true;
       return result;
     }
@@ -135,9 +143,27 @@ Reference_normals_of<Normal> compute_reference_normals_of_copy(const PolygonMesh
     Vec3 n = normalized(from_sound);
     if(n == Vec3()) n = normalized(from_all);
     if(n == Vec3()) n = normalized(cm.vector_area_of(std::uint32_t(i)));
-    result.normal_of_face[i] = Normal(n);
+    result.normal_of_face[i] = stored(n);
   }
   return result;
+}
+
+// The reference normals (see above), computed from the working positions of `cm`.
+template <class Normal = Vec3, class PolygonMesh, class Compact, class FaceIndexMap>
+Reference_normals_of<Normal> compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm,
+                                                               FaceIndexMap fim, bool parallel = false)
+{
+  Reference_normals_of<Vec3f> single = compute_single_precision_reference_normals(pmesh, cm, fim, parallel);
+  if constexpr(std::is_same<Normal, Vec3f>::value)
+    return single;
+  else
+  {
+    Reference_normals_of<Vec3> result;
+    result.plane_mesh = single.plane_mesh;
+    result.normal_of_face.reserve(single.normal_of_face.size());
+    for(const Vec3f& n : single.normal_of_face) result.normal_of_face.push_back(normalized(Vec3(n)));
+    return result;
+  }
 }
 
 // The same, for a mesh without a working copy: builds the flat arrays first.
