@@ -106,11 +106,12 @@ private:
   std::size_t n_;
 };
 
-// The working copy the engine moves vertices in: positions in one flat array,
-// and the connectivity the smoothers need (neighbours, stars, face corners) as
-// index arrays built once per call. Reading flat arrays instead of circulating
-// the face graph is what makes a pass fast on any FaceGraph; the positions are
-// written back through the point map at the end, for the moved vertices only.
+// The working copy the engine moves vertices in: positions in one flat array
+// (or the mesh's own, see Working_points), and the connectivity the smoothers
+// need (neighbours, stars, face corners) as index arrays built once per call.
+// Reading flat arrays instead of circulating the face graph is what makes a
+// pass fast on any FaceGraph; copied positions are written back through the
+// point map at the end, for the moved vertices only.
 //
 // It also offers the read API of Mesh_access (mesh(), position(v),
 // vector_area(f), ...) over the working positions, so that a position rule
