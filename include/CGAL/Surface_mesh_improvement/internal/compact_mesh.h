@@ -348,9 +348,13 @@ public:
     static Free_vertex_records joined(std::vector<Free_vertex_records>& parts)
     {
       Free_vertex_records r;
+      // The sizes of every part, taken before any of its arrays is given back.
+      std::vector<std::size_t> per_vertex, per_ring_entry;
       std::size_t vertices = 0, ring_entries = 0, star_entries = 0;
       for(const Free_vertex_records& p : parts)
       {
+        per_vertex.push_back(p.free_vertex.size());
+        per_ring_entry.push_back(p.ring.values.size());
         vertices += p.free_vertex.size();
         ring_entries += p.ring.values.size();
         star_entries += p.star.values.size();
@@ -370,13 +374,6 @@ public:
           release(from.values);
         }
       };
-      // The sizes of every part, taken before any of its arrays is given back.
-      std::vector<std::size_t> part_vertices, part_ring_entries;
-      for(const Free_vertex_records& p : parts)
-      {
-        part_vertices.push_back(p.free_vertex.size());
-        part_ring_entries.push_back(p.ring.values.size());
-      }
       // counts[c] entries of part c; a lazy array (empty in a part that does
       // not need it) is filled with `fill` there, unless every part's is empty.
       const auto join = [&](auto Free_vertex_records::*field, const std::vector<std::size_t>& counts, auto fill) {
@@ -393,8 +390,6 @@ public:
           release(from);
         }
       };
-      const std::vector<std::size_t>& per_vertex = part_vertices;
-      const std::vector<std::size_t>& per_ring_entry = part_ring_entries;
       join(&Free_vertex_records::joined_by_edge, per_ring_entry, std::uint8_t(1));
       // Stored places from the first part that has any on; the entries before a
       // part's first stored one, and those of a part with none, are never read.
@@ -770,8 +765,8 @@ private:
       if(fan) rotations |= std::uint32_t(from) << (2 * j);
     }
     r.ring.close_row();
-    // A fan closes: n faces, n ring entries, and every face but the last in the
-    // shape of fan_places(j, n), the last in that of fan_places(n - 1, n).
+    // A fan closes: n faces, n ring entries, and the places it implies (the
+    // decoding of Star_places) are the ones just recorded.
     const std::size_t n = places.size(); // the star entries of this vertex
     const bool unlike = n != r.ring.values.size() - first;
     if(!r.star.start.empty())
@@ -782,17 +777,9 @@ private:
       r.star.start.push_back(std::uint32_t(r.star.values.size()));
     }
     r.unlike_rows += unlike;
-    if(fan && local && n >= 3 && r.ring.values.size() - first == n)
-    {
-      for(std::size_t j = 0; fan && j < n; ++j)
-      {
-        const std::array<std::uint8_t, 2> p = fan_places(j, n);
-        const unsigned at = (rotations >> (2 * j)) & 3u;
-        fan = places[j][(at + 1) % 3] == p[0] && places[j][(at + 2) % 3] == p[1];
-      }
-    }
-    else
-      fan = false;
+    fan = fan && local && n >= 3 && !unlike;
+    const Star_places implied{nullptr, rotations, std::uint32_t(n)};
+    for(std::size_t j = 0; fan && j < n; ++j) fan = implied[j] == places[j];
     const std::size_t slot = r.free_vertex.size();
     if(fan)
     {
