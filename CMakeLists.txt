@@ -12,7 +12,7 @@ endif()
 # CGAL's own CMake would otherwise override the build type warnings.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
-# TBB is optional: with it, the smoothers run their colour classes in parallel
+# TBB is optional: with it, the smoothers run the tiles of each round in parallel
 # (ConcurrencyTag = CGAL::Parallel_tag). Users link CGAL::TBB_support themselves, as in CGAL.
 find_package(TBB QUIET)
 include(CGAL_TBB_support)

@@ -1,4 +1,4 @@
-// The engine's working copy and its colour classes: same result as a plain
+// The engine's working copy and its visit schedule: same result as a plain
 // walk over the face graph, and the same for any number of threads.
 #include "test_support.h"
 
@@ -75,18 +75,20 @@ TEST(CompactEngine, SameResultAsAPlainWalkOverTheFaceGraph)
   Mesh plain = m;
   SMI::trapezium_drawing(m, params::number_of_iterations(4));
 
-  // The engine's visiting order: colour class after colour class.
+  // The engine's visiting order: round after round, tile after tile, class after class.
   using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, plain)),
                                               decltype(get(CGAL::vertex_index, plain)),
                                               decltype(get(CGAL::face_index, plain))>;
   Compact cm(plain, get(CGAL::vertex_point, plain), get(CGAL::vertex_index, plain), get(CGAL::face_index, plain));
   for(auto v : vertices(plain))
     if(!plain.is_border(v)) cm.add_free_vertex(v);
+  std::vector<std::vector<std::uint32_t>> nothing_apart;
+  const auto schedule = SMI::internal::make_visit_schedule(cm, nothing_apart, [](const std::vector<std::uint32_t>&) {});
+  EXPECT_GT(schedule.classes, 1u);
   std::vector<vertex_descriptor> order;
-  const auto classes = SMI::internal::colour_classes(cm);
-  EXPECT_GT(classes.size(), 1u);
-  for(const auto& c : classes)
-    for(auto slot : c) order.push_back(cm.free_vertex(slot));
+  for(std::size_t t = 0; t < schedule.number_of_tiles(); ++t)
+    schedule.for_each_in_tile(t, [&](std::uint32_t slot, std::uint16_t) { order.push_back(cm.free_vertex(slot)); });
+  EXPECT_EQ(order.size(), cm.number_of_free_vertices());
   plain_td(plain, order, 4);
   EXPECT_EQ(positions(m), positions(plain));
 }
@@ -142,30 +144,133 @@ TEST(CompactEngine, PointsInPlaceGiveTheCopysResult)
   EXPECT_EQ(isolated_after, isolated_before);
 }
 
-TEST(CompactEngine, ColourClassesShareNoFace)
+namespace {
+
+// The test meshes of the record tests: a triangle grid, a quad grid (whose
+// diagonals are ring entries not joined by an edge), and a quad grid whose
+// upper rows (the highest indices) are split into triangles.
+void make_record_test_meshes(std::size_t n, Mesh& triangles, Mesh& quads, Mesh& mixed)
 {
-  Mesh m;
-  if(!load_optional_mesh("elephant.off", m)) SMI::make_jittered_sphere(3, 1, 0.5, 2, m);
-  using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
-                                              decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
-  Compact cm(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
-  for(auto v : vertices(m))
-    if(!m.is_border(v)) cm.add_free_vertex(v);
-  const auto classes = SMI::internal::colour_classes(cm);
-  std::size_t total = 0;
-  for(const auto& c : classes)
+  SMI::make_height_field_grid(n, SMI::cubic_surface_height, 0.2, 5, triangles);
+  SMI::make_height_field_grid(n, SMI::cubic_surface_height, 0.2, 5, quads, SMI::Grid_cells::QUADS);
+  SMI::make_height_field_grid(n, SMI::cubic_surface_height, 0.2, 5, mixed, SMI::Grid_cells::QUADS);
+  std::vector<Mesh::Face_index> upper;
+  for(auto f : faces(mixed))
   {
-    total += c.size();
-    std::vector<char> in_class(num_vertices(m), 0);
-    for(auto slot : c) in_class[cm.free_index(slot)] = 1;
+    bool high = true;
+    for(auto v : vertices_around_face(halfedge(f, mixed), mixed)) high = high && mixed.point(v).y() > 0;
+    if(high) upper.push_back(f);
+  }
+  for(auto f : upper) CGAL::Euler::split_face(halfedge(f, mixed), next(next(halfedge(f, mixed), mixed), mixed), mixed);
+}
+
+} // namespace
+
+// The schedule gives the free vertices new slots tile by tile: every record
+// moves with its vertex (rings, stars, edge flags, curves, places, fans and
+// stored ones), and what may run concurrently is apart: no face has corners in
+// two tiles of one round, nor two corners of one class in one tile.
+TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
+{
+  Mesh triangles, quads, mixed;
+  make_record_test_meshes(40, triangles, quads, mixed);
+  Mesh sphere;
+  if(!load_optional_mesh("elephant.off", sphere)) SMI::make_jittered_sphere(3, 1, 0.5, 2, sphere);
+  for(Mesh* mp : {&triangles, &quads, &mixed, &sphere})
+  {
+    Mesh& m = *mp;
+    const char* name = mp == &triangles ? "triangles" : mp == &quads ? "quads" : mp == &mixed ? "mixed" : "sphere";
+    auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+    for(auto e : edges(m)) feature[e] = std::size_t(e) % 7 == 0;
+    using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
+                                                decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
+    const auto is_curve_edge = [&](Mesh::Halfedge_index h) { return feature[edge(h, m)] || is_border_edge(h, m); };
+    const auto keep = [&](vertex_descriptor, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>& curve) {
+      if(kind.curve_edges == 2) curve = {kind.curve[0], kind.curve[1]};
+      return kind.curve_edges == 0 || kind.curve_edges == 2;
+    };
+    std::vector<vertex_descriptor> candidates(vertices(m).begin(), vertices(m).end());
+    Compact before(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+    Compact cm(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+    before.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
+    cm.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
+    const std::size_t n = cm.number_of_free_vertices();
+    std::vector<std::vector<std::uint32_t>> nothing_apart;
+    std::vector<std::uint32_t> order;
+    constexpr std::size_t tile_size = 64; // many tiles and rounds on a small mesh
+    const auto schedule = SMI::internal::make_visit_schedule(
+      cm, nothing_apart, [&](const std::vector<std::uint32_t>& o) { order = o; }, tile_size);
+    ASSERT_EQ(order.size(), n) << name;
+    ASSERT_EQ(cm.number_of_free_vertices(), n) << name;
+    EXPECT_GT(schedule.number_of_rounds(), 1u) << name;
+    EXPECT_GT(schedule.classes, 1u) << name;
+
+    // Every record moved with its vertex.
+    std::vector<char> taken(n, 0);
+    std::size_t stored = 0, fans = 0, sliding = 0;
+    for(std::size_t slot = 0; slot < n; ++slot)
+    {
+      const std::size_t old = order[slot];
+      ASSERT_LT(old, n);
+      ASSERT_FALSE(taken[old]) << name;
+      taken[old] = 1;
+      ASSERT_EQ(cm.free_vertex(slot), before.free_vertex(old)) << name;
+      ASSERT_EQ(cm.free_index(slot), before.free_index(old)) << name;
+      ASSERT_EQ(cm.slot_of(cm.free_vertex(slot)), slot) << name;
+      const auto ring = cm.ring(slot), star = cm.star(slot);
+      ASSERT_EQ(std::vector<std::uint32_t>(ring.begin(), ring.end()),
+                std::vector<std::uint32_t>(before.ring(old).begin(), before.ring(old).end())) << name << " " << slot;
+      ASSERT_EQ(std::vector<std::uint32_t>(star.begin(), star.end()),
+                std::vector<std::uint32_t>(before.star(old).begin(), before.star(old).end())) << name << " " << slot;
+      for(std::size_t k = 0; k < ring.size(); ++k)
+        ASSERT_EQ(cm.joined_by_edge(slot, k), before.joined_by_edge(old, k)) << name << " " << slot;
+      ASSERT_EQ(cm.curve(slot), before.curve(old)) << name;
+      ASSERT_EQ(cm.has_star_places(slot), before.has_star_places(old)) << name;
+      if(cm.has_star_places(slot))
+      {
+        const auto a = cm.star_places(slot), b = before.star_places(old);
+        for(std::size_t j = 0; j < star.size(); ++j) ASSERT_EQ(a[j], b[j]) << name << " " << slot << " face " << j;
+        fans += a.fan_size != 0;
+        stored += a.fan_size == 0;
+      }
+      sliding += cm.on_curve(slot);
+    }
+    EXPECT_EQ(fans > 0, mp != &quads) << name;
+    if(mp != &sphere) EXPECT_GT(stored, 0u) << name; // quads, and the open fans of the border vertices
+    EXPECT_GT(sliding, 0u) << name;
+
+    // Tiles: ranges of slots, at most tile_size each, partitioned into rounds.
+    ASSERT_EQ(schedule.tile_start.front(), 0u);
+    ASSERT_EQ(schedule.tile_start.back(), n) << name;
+    ASSERT_EQ(schedule.round_start.back(), schedule.number_of_tiles()) << name;
+    std::vector<std::size_t> tile_of(n), round_of(n);
+    for(std::size_t r = 0; r < schedule.number_of_rounds(); ++r)
+      for(std::size_t t = schedule.round_start[r]; t < schedule.round_start[r + 1]; ++t)
+      {
+        ASSERT_LT(schedule.tile_start[t], schedule.tile_start[t + 1]) << name;
+        ASSERT_LE(schedule.tile_start[t + 1] - schedule.tile_start[t], tile_size) << name;
+        for(std::size_t slot = schedule.tile_start[t]; slot < schedule.tile_start[t + 1]; ++slot)
+        {
+          tile_of[slot] = t;
+          round_of[slot] = r;
+          ASSERT_LT(schedule.colour[slot], schedule.classes);
+        }
+      }
+    // Apart: the free corners of every face.
     for(auto f : faces(m))
     {
-      int members = 0;
-      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) members += in_class[std::size_t(v)];
-      ASSERT_LE(members, 1);
+      std::vector<std::uint32_t> slots;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+        if(cm.slot_of(v) != Compact::no_slot) slots.push_back(cm.slot_of(v));
+      for(std::size_t i = 0; i < slots.size(); ++i)
+        for(std::size_t j = i + 1; j < slots.size(); ++j)
+        {
+          const std::uint32_t a = slots[i], b = slots[j];
+          if(round_of[a] == round_of[b]) ASSERT_EQ(tile_of[a], tile_of[b]) << name << ": two tiles of a round share a face";
+          if(tile_of[a] == tile_of[b]) ASSERT_NE(schedule.colour[a], schedule.colour[b]) << name << ": one class shares a face";
+        }
     }
   }
-  EXPECT_EQ(total, cm.number_of_free_vertices());
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -188,7 +293,7 @@ TEST(CompactEngine, ParallelRunsGiveTheSequentialResult)
 TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
 {
   // The crease check reads the corners of both faces of a feature edge, beyond
-  // the ring: the colour classes keep those apart too.
+  // the ring: the visit schedule keeps those apart too.
   Mesh base;
   // Over 8192 vertices: the set-up walks chunks of vertices in parallel too.
   SMI::make_jittered_sphere(5, 1, 0.6, 9, base);
@@ -224,20 +329,8 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
   // whose first chunks are all triangles and the later ones quads: the records
   // that are only kept once needed are joined right whatever each chunk holds.
   Mesh triangles, quads, mixed;
-  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, triangles);
-  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, quads, SMI::Grid_cells::QUADS);
-  SMI::make_height_field_grid(140, SMI::cubic_surface_height, 0.2, 5, mixed, SMI::Grid_cells::QUADS);
-  {
-    // The upper rows (the highest indices: the first candidates, below) as triangles.
-    std::vector<Mesh::Face_index> upper;
-    for(auto f : faces(mixed))
-    {
-      bool high = true;
-      for(auto v : vertices_around_face(halfedge(f, mixed), mixed)) high = high && mixed.point(v).y() > 0;
-      if(high) upper.push_back(f);
-    }
-    for(auto f : upper) CGAL::Euler::split_face(halfedge(f, mixed), next(next(halfedge(f, mixed), mixed), mixed), mixed);
-  }
+  // In the mixed mesh the upper rows (the highest indices: the first candidates, below) are triangles.
+  make_record_test_meshes(140, triangles, quads, mixed);
   // And triangles whose only curves are two short feature lines, at the lowest
   // and the highest indices (in the last and the first chunk), and border
   // vertices kept only among the lowest indices (the last chunk): the middle

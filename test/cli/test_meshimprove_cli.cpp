@@ -556,10 +556,11 @@ TEST_F(Cli, AngleBasedMethodsSmoothTriangleMeshes)
 }
 
 // The library promises the same result for every number of threads. The grid
-// is large enough for its colour classes to be split between threads.
+// (16,641 vertices) is large enough for the rounds of its visit schedule to
+// hold several tiles of 2048 vertices each, split between threads.
 TEST_F(Cli, ThreadCountDoesNotChangeTheResult)
 {
-  ok("generate cubic --size 48 " + q(file("grid.off")));
+  ok("generate cubic --size 128 " + q(file("grid.off")));
   for(const char* method : {"td", "bds"})
   {
     const std::string m = method;

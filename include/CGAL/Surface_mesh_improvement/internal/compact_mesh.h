@@ -341,6 +341,79 @@ public:
       if(!curve.empty()) curve.pop_back();
     }
 
+    // The same records with row i holding what row order[i] held (`order` a
+    // permutation of the slots). Array by array, each given back once copied,
+    // as in joined(): at no moment are all the records held twice.
+    void reorder(const std::vector<std::uint32_t>& order)
+    {
+      const std::size_t n = order.size();
+      // Per-slot arrays (lazy ones stay empty).
+      const auto per_slot = [&](auto& values) {
+        if(values.empty()) return;
+        std::decay_t<decltype(values)> to;
+        to.reserve(n);
+        for(std::uint32_t slot : order) to.push_back(values[slot]);
+        values.swap(to);
+      };
+      // Per-entry arrays, of rows starting at `starts` (the old starts).
+      const auto per_entry = [&](auto& values, const std::vector<std::uint32_t>& starts) {
+        if(values.empty()) return;
+        std::decay_t<decltype(values)> to;
+        to.reserve(values.size());
+        for(std::uint32_t slot : order)
+          to.insert(to.end(), values.begin() + starts[slot], values.begin() + starts[slot + 1]);
+        values.swap(to);
+      };
+      const auto new_starts = [&](const std::vector<std::uint32_t>& starts) {
+        std::vector<std::uint32_t> to;
+        to.reserve(n + 1);
+        to.push_back(0);
+        for(std::uint32_t slot : order) to.push_back(to.back() + starts[slot + 1] - starts[slot]);
+        return to;
+      };
+      // Stored places: from the first STORED vertex of the new order on.
+      if(!star_corner.empty())
+      {
+        const std::vector<std::uint32_t>& starts = star.start.empty() ? ring.start : star.start;
+        std::size_t before = 0; // star entries in the new order before its first STORED vertex
+        std::size_t i = 0;
+        for(; i < n && layout[order[i]] != STORED; ++i) before += starts[order[i] + 1] - starts[order[i]];
+        std::vector<Local_corners> to;
+        to.reserve(star.values.size() - before);
+        for(; i < n; ++i)
+        {
+          const std::uint32_t slot = order[i];
+          const std::size_t size = starts[slot + 1] - starts[slot];
+          if(layout[slot] == STORED) // at or after the old star_corner_first
+            to.insert(to.end(), star_corner.begin() + (starts[slot] - star_corner_first),
+                      star_corner.begin() + (starts[slot] - star_corner_first + size));
+          else
+            to.insert(to.end(), size, Local_corners{}); // never read
+        }
+        star_corner.swap(to);
+        star_corner_first = before;
+      }
+      per_entry(joined_by_edge, ring.start);
+      if(!star.start.empty())
+      {
+        per_entry(star.values, star.start);
+        std::vector<std::uint32_t> to = new_starts(star.start);
+        star.start.swap(to);
+      }
+      else
+        per_entry(star.values, ring.start);
+      per_entry(ring.values, ring.start);
+      {
+        std::vector<std::uint32_t> to = new_starts(ring.start);
+        ring.start.swap(to);
+      }
+      per_slot(layout);
+      per_slot(fan_rotation);
+      per_slot(free_vertex);
+      per_slot(free_index);
+      per_slot(curve);
+    }
+
     // The rows of `parts`, one after the other, which are emptied. The arrays
     // are joined one at a time, each part's given back once copied: at no
     // moment are all the records held twice (issue 6: the peak memory of a
@@ -535,6 +608,17 @@ public:
     for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
   }
 
+  // Gives the free vertices new slots: slot i is the vertex that had slot
+  // order[i] (`order` a permutation of the slots). The engine visits its
+  // vertices tile by tile (see Visit_schedule); with the records in that order,
+  // a tile's rows are neighbours in memory (issue 6: cache misses).
+  void reorder_free_vertices(const std::vector<std::uint32_t>& order)
+  {
+    CGAL_precondition(order.size() == r_.free_vertex.size());
+    r_.reorder(order);
+    for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
+  }
+
   // Makes the vertex of `slot` slide along the curve through vertex indices `a` and `b`.
   void set_curve(std::size_t slot, std::uint32_t a, std::uint32_t b) { r_.set_curve(slot, a, b); }
 
@@ -652,6 +736,31 @@ public:
     std::vector<std::uint32_t>().swap(corner_start_);
     face_corners_released_ = true;
   }
+
+  // Numbers the star faces 0, 1, ... in the order the star rows first list
+  // them, slot after slot, and writes the new numbers into the rows; a face in
+  // no star gets none. The engine visits the slots about in order, so the
+  // per-face state of its passes (reference normals, qualities), kept by the
+  // new numbers, is then read about in order too, rather than scattered by the
+  // mesh's face indices (issue 6: cache misses). Returns the new number of
+  // each face by its old index, `no_slot` for none. Only once the face
+  // records, kept by the old indices, are released (release_face_corners()).
+  std::vector<std::uint32_t> renumber_star_faces()
+  {
+    CGAL_precondition(face_corners_released_);
+    std::vector<std::uint32_t> new_number(face_count_after_release_, no_slot);
+    std::uint32_t next = 0;
+    for(std::uint32_t& f : r_.star.values)
+    {
+      std::uint32_t& number = new_number[f];
+      if(number == no_slot) number = next++;
+      f = number;
+    }
+    face_count_after_release_ = next;
+    return new_number;
+  }
+
+  bool face_corners_released() const { return face_corners_released_; }
 
   // Signed quality of face `f` (by index) along the unit vector `n`.
   double signed_quality_of(std::uint32_t f, const Vec3& n) const

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_improvement/parameters.h>
 #include <CGAL/Surface_mesh_improvement/internal/reference_normals.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
+#include <CGAL/Surface_mesh_improvement/internal/visit_schedule.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <boost/container/small_vector.hpp>
@@ -46,7 +47,7 @@ struct Engine_settings
   std::size_t number_of_iterations = 1;
   bool use_safety_constraints = true;   // the quality check of the paper
   std::function<bool(double)> callback; // progress in [0, 1]; returning false stops
-  bool parallel = false;                // run the set-up and each colour class on all TBB threads
+  bool parallel = false;                // run the set-up and the tiles of each round on all TBB threads
   Acceptance acceptance = Acceptance::STRICT;
   unsigned int step_halvings = 0;       // shorter steps tried along a refused candidate's direction
   double maximum_deviation = HUGE_VAL;  // from the input surface, absolute
@@ -98,40 +99,6 @@ struct No_move_observer
 // often enough to stop a long pass, rarely enough to cost nothing.
 constexpr std::size_t callback_block_size = 16384;
 
-// Splits the free vertices into colour classes such that no two vertices of a
-// class share a face. A vertex then reads and changes only what no other vertex
-// of its class touches (its own position, and the positions of its neighbours,
-// which are of other classes), so a class can be moved concurrently with the
-// same result as one by one. Greedy, in slot order: deterministic.
-// `also_apart[slot]` (may be empty) lists more vertex indices the vertex of
-// `slot` must not share a class with: those its checks read beyond its ring.
-template <class Compact>
-std::vector<std::vector<std::uint32_t>> colour_classes(const Compact& cm,
-                                                       const std::vector<std::vector<std::uint32_t>>& also_apart = {})
-{
-  const std::size_t n = cm.number_of_free_vertices();
-  std::vector<std::uint32_t> colour(n, 0);
-  std::vector<std::vector<std::uint32_t>> classes;
-  boost::container::small_vector<char, 32> used;
-  for(std::size_t slot = 0; slot < n; ++slot)
-  {
-    used.assign(classes.size() + 1, 0);
-    auto avoid = [&](std::uint32_t w) {
-      const std::uint32_t other = cm.slot_of_index(w);
-      if(other != Compact::no_slot && other < slot) used[colour[other]] = 1;
-    };
-    for(std::uint32_t w : cm.ring(slot)) avoid(w);
-    if(!also_apart.empty())
-      for(std::uint32_t w : also_apart[slot]) avoid(w);
-    std::uint32_t c = 0;
-    while(used[c]) ++c;
-    colour[slot] = c;
-    if(c == classes.size()) classes.emplace_back();
-    classes[c].push_back(std::uint32_t(slot));
-  }
-  return classes;
-}
-
 // Whether a position rule puts positions onto a surface of its own, with
 // `rule.project(v, mesh, p)` (the jet and input-surface projections of
 // projection_rule.h): the engine then puts there every position it tries at a
@@ -177,10 +144,12 @@ struct Reads_face_corners<Rule, std::void_t<decltype(Rule::reads_face_corners)>>
 // along their chord only, unless the curve turns there by more than 45 degrees;
 // a vertex on one or more than two stays.
 //
-// Order: the free vertices are split into colour classes of vertices sharing no face;
-// each pass visits the classes in turn and, within a class, the vertices in the
-// caller's order, in place (Gauss-Seidel: a vertex sees the moves made before
-// it). The result is deterministic and the same with one thread or many.
+// Order: the free vertices are cut into tiles of neighbouring vertices, and
+// each tile into colour classes of vertices sharing no face (see
+// Visit_schedule); a pass runs rounds of tiles that share no neighbours, each
+// tile sweeping its classes in turn, in place (Gauss-Seidel: a vertex sees the
+// moves made before it). The result is deterministic and the same with one
+// thread or many.
 //
 // A position rule is a callable, safe to call concurrently,
 //   bool rule(vertex_descriptor v, const Compact_mesh<...>& mesh, Vec3& candidate)
@@ -310,7 +279,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // by at most maximum_crease_change_degrees from the input. It depends on the
   // corners of both faces, so a vertex checks the feature edges of its star
   // faces, and the corners of the other face (beyond its ring) are kept out of
-  // its colour class and watched for moves, like its ring.
+  // its colour class and out of the other tiles of its round (see
+  // Visit_schedule), and watched for moves, like its ring.
   struct Crease
   {
     std::uint32_t face[2];
@@ -377,6 +347,28 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       cm.release_face_corners();
   }
 
+  // The visiting order, which gives the free vertices new slots. Built before
+  // the per-face and per-vertex state of the passes, so that its scratch is
+  // not part of the peak memory of the call.
+  const Visit_schedule schedule = make_visit_schedule(cm, beyond_ring, [&](const std::vector<std::uint32_t>& order) {
+    if(creases_of.empty()) return;
+    std::vector<std::vector<std::uint32_t>> to(n_free);
+    for(std::size_t i = 0; i < n_free; ++i) to[i].swap(creases_of[order[i]]);
+    creases_of.swap(to);
+  });
+  if(cm.face_corners_released())
+  {
+    // The faces numbered in the visiting order (by the first star that lists
+    // them), so that the reference normals and qualities of a tile are
+    // neighbours in memory: by the mesh's face indices, each was a cache miss
+    // of its own on a large mesh (issue 6).
+    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces();
+    std::vector<Vec3f> renumbered(cm.number_of_face_indices());
+    for(std::size_t f = 0; f < new_number.size(); ++f)
+      if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
+    reference.swap(renumbered);
+  }
+
   // The signed quality of every star face, kept up to date as vertices move:
   // a visit then only measures its star at the candidate position.
   // A face in no star keeps a NaN (a quality is never NaN: the kernels give 0
@@ -421,15 +413,16 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   };
   if(settings.use_safety_constraints) report.mean_star_quality.push_back(mean_star_quality());
 
-  const std::vector<std::vector<std::uint32_t>> classes = colour_classes(cm, beyond_ring);
   std::vector<char> moved_ever(n_free, 0);
 
   // Settled vertices. A visit reads only the vertex's patch (its position, its
   // ring's, and the cached qualities of its star, which follow from them), so a
   // vertex whose last visit moved nothing is visited again only once a ring
   // vertex has moved since: skipping it changes nothing, not even the counts.
-  // Time is counted in colour-class sweeps; a vertex and its ring are never in
-  // one class, so a ring vertex's stamp is never written while it is read.
+  // Time is counted in class sweeps: sweep c of a round is class c of each of
+  // the round's tiles. A vertex and its ring are never in one class of one
+  // round, so a ring vertex's stamp is never written while it is read, and
+  // stamps order the moves as a one-thread run makes them.
   // The normal bound reads two rings out: with it, every vertex is visited.
   const bool may_skip = !bound_normals;
   std::vector<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0, 0);
@@ -440,7 +433,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     std::int8_t outcome = 0;   // what that visit returned (0 or -1)
   };
   std::vector<Settled> settled(may_skip ? n_free : 0);
-  std::uint32_t sweep = 0; // the current colour-class sweep, from 1
+  std::uint32_t sweep = 0; // the last class sweep of the previous round, from 0
   auto ring_moved_since = [&](std::uint32_t slot, std::uint32_t since) {
     for(std::uint32_t w : cm.ring(slot))
       if(moved_at[w] > since) return true;
@@ -450,7 +443,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return false;
   };
   // The normal bound reads the stars of the neighbours, two rings out: beyond
-  // what a colour class keeps apart, so it runs sequentially.
+  // what a round keeps apart, so it runs sequentially.
   const bool parallel = settings.parallel && !bound_normals;
 
   // The quality check of one candidate, the vertex already placed there.
@@ -662,7 +655,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     }
   };
 
-  auto visit = [&](std::uint32_t slot, std::size_t& halved, std::size_t& bounded) -> int {
+  // `now` is the class sweep of the visit.
+  auto visit = [&](std::uint32_t slot, std::uint32_t now, std::size_t& halved, std::size_t& bounded) -> int {
     if(!may_skip) return decide(slot, halved, bounded);
     Settled& state = settled[slot];
     if(state.since != 0 && !ring_moved_since(slot, state.since))
@@ -674,12 +668,12 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     const int outcome = decide(slot, halved, bounded);
     if(outcome > 0)
     {
-      moved_at[cm.free_index(slot)] = sweep;
+      moved_at[cm.free_index(slot)] = now;
       state.since = 0;
     }
     else
     {
-      state.since = sweep;
+      state.since = now;
       state.outcome = std::int8_t(outcome);
       state.bounded = std::uint16_t((std::min)(bounded - bounded_before, std::size_t(0xFFFF)));
     }
@@ -700,31 +694,39 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   for(std::size_t pass = 0; pass < settings.number_of_iterations && !report.interrupted; ++pass)
   {
     std::size_t moved = 0, rejected = 0, visited = 0, visited_at_last_call = 0;
-    for(const std::vector<std::uint32_t>& colour : classes)
+    // Tile t of the current round, class after class.
+    auto run_tile = [&](std::size_t t, std::size_t& m, std::size_t& x, std::size_t& h, std::size_t& b) {
+      schedule.for_each_in_tile(t, [&](std::uint32_t slot, std::uint16_t c) {
+        const int outcome = visit(slot, sweep + std::uint32_t(c) + 1, h, b);
+        m += outcome > 0;
+        x += outcome < 0;
+      });
+    };
+    for(std::size_t round = 0; round < schedule.number_of_rounds() && !report.interrupted; ++round)
     {
-      ++sweep;
-      for(std::size_t first = 0; first < colour.size() && !report.interrupted; first += callback_block_size)
+      // The round's tiles, in blocks of about callback_block_size visits when
+      // there is a callback to call between them, else all at once.
+      const std::size_t round_end = schedule.round_start[round + 1];
+      for(std::size_t first = schedule.round_start[round], last; first < round_end && !report.interrupted; first = last)
       {
-        const std::size_t last = (std::min)(colour.size(), first + callback_block_size);
+        last = first + 1;
+        if(!settings.callback)
+          last = round_end;
+        else
+          while(last < round_end && schedule.tile_start[last] - schedule.tile_start[first] < callback_block_size) ++last;
         std::size_t halved = 0, bounded = 0;
 #ifdef CGAL_LINKED_WITH_TBB
-        if(parallel)
+        if(parallel && last - first > 1)
         {
           std::atomic<std::size_t> moved_here(0), rejected_here(0), halved_here(0), bounded_here(0);
-          tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 256),
-                            [&](const tbb::blocked_range<std::size_t>& r) {
-                              std::size_t m = 0, x = 0, h = 0, b = 0;
-                              for(std::size_t i = r.begin(); i != r.end(); ++i)
-                              {
-                                const int outcome = visit(colour[i], h, b);
-                                m += outcome > 0;
-                                x += outcome < 0;
-                              }
-                              moved_here += m;
-                              rejected_here += x;
-                              halved_here += h;
-                              bounded_here += b;
-                            });
+          tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+            std::size_t m = 0, x = 0, h = 0, b = 0;
+            for(std::size_t t = r.begin(); t != r.end(); ++t) run_tile(t, m, x, h, b);
+            moved_here += m;
+            rejected_here += x;
+            halved_here += h;
+            bounded_here += b;
+          });
           moved += moved_here;
           rejected += rejected_here;
           halved = halved_here;
@@ -732,22 +734,17 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         }
         else
 #endif
-          for(std::size_t i = first; i < last; ++i)
-          {
-            const int outcome = visit(colour[i], halved, bounded);
-            moved += outcome > 0;
-            rejected += outcome < 0;
-          }
+          for(std::size_t t = first; t < last; ++t) run_tile(t, moved, rejected, halved, bounded);
         report.moves_after_step_halving += halved;
         report.moves_refused_by_bounds += bounded;
-        visited += last - first;
+        visited += schedule.tile_start[last] - schedule.tile_start[first];
         if(settings.callback && visited < n_free && visited - visited_at_last_call >= callback_block_size)
         {
           visited_at_last_call = visited;
           report.interrupted = !settings.callback((double(pass) * double(n_free) + double(visited)) / total_work);
         }
       }
-      if(report.interrupted) break;
+      sweep += std::uint32_t(schedule.classes);
     }
     report.moved_vertices_per_pass.push_back(moved);
     report.rejected_moves_per_pass.push_back(rejected);

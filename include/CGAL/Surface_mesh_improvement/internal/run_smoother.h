@@ -42,7 +42,7 @@ double bounding_box_diagonal(const PolygonMesh& pmesh, VertexPointMap vpm)
 // engine. `safety_by_default` is the default of `use_safety_constraints`:
 // true for the quality-checked smoothers, false for the plain baselines.
 // `ConcurrencyTag` follows CGAL: `Parallel_tag` (or `Parallel_if_available_tag`
-// when TBB is linked) runs each colour class on all TBB threads, with the same
+// when TBB is linked) runs the tiles of each round on all TBB threads, with the same
 // result as `Sequential_tag`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class VertexRange, class PolygonMesh, class PositionRule,
           class NamedParameters>

@@ -1,0 +1,198 @@
+// Copyright (c) 2026 The Surface_mesh_improvement developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_VISIT_SCHEDULE_H
+#define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_VISIT_SCHEDULE_H
+
+#include <boost/container/small_vector.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_improvement {
+namespace internal {
+
+// How many free vertices a tile of the visit schedule holds at most. The data
+// a tile's visits touch (positions, rings, stars, reference normals and
+// qualities: about 150 bytes a vertex) then stays in a core's L2 cache while
+// the tile's colour classes are swept one after the other (issue 6).
+constexpr std::size_t visit_tile_size = 2048;
+
+// The order in which the engine visits the free vertices in a pass.
+//
+// The free vertices are cut into tiles, connected patches of at most
+// `visit_tile_size` vertices grown breadth-first from the smallest slot not
+// yet taken. Tiles are coloured so that no two tiles of one colour (one
+// *round*) hold neighbours: no vertex of one is in the ring (or in
+// `also_apart`) of a vertex of the other. A pass runs the rounds in turn; in a
+// round each tile sweeps its own colour classes (vertices of a class share no
+// face) in turn, each class in slot order. Tiles of one round touch disjoint
+// data, so they may run concurrently with the result of running them one by
+// one, in any order: the result is the same for every thread count.
+//
+// The free vertices get new slots in this order (round by round, tile by tile,
+// each tile in the order it grew), so a tile is a range of slots: its records
+// are neighbours in memory, and the cache holds them from one class sweep to
+// the next. Threads synchronise once per round rather than once per class.
+// (Colour classes of the whole mesh, before, read every record of the mesh
+// once per class, most of them a cache miss on a large mesh: issue 6.)
+struct Visit_schedule
+{
+  // Tile t holds the slots tile_start[t] .. tile_start[t + 1] - 1.
+  std::vector<std::uint32_t> tile_start{0};
+  // Round r holds the tiles round_start[r] .. round_start[r + 1] - 1.
+  std::vector<std::uint32_t> round_start{0};
+  // The class of each slot within its tile. Below the tile size: a greedy
+  // colour is at most the number of neighbours coloured before it.
+  std::vector<std::uint16_t> colour;
+  std::size_t classes = 0; // the most classes of a tile
+
+  std::size_t number_of_tiles() const { return tile_start.size() - 1; }
+  std::size_t number_of_rounds() const { return round_start.size() - 1; }
+
+  // Calls visit(slot, c) for the slots of tile t, class c after class c.
+  template <class Visit>
+  void for_each_in_tile(std::size_t t, const Visit& visit) const
+  {
+    for(std::uint16_t c = 0; c < classes; ++c)
+      for(std::uint32_t slot = tile_start[t]; slot != tile_start[t + 1]; ++slot)
+        if(colour[slot] == c) visit(slot, c);
+  }
+};
+
+// Builds the schedule of the free vertices of `cm` and gives them their new
+// slots (see Visit_schedule): `cm`'s records and `also_apart` (per slot; may
+// be empty) are reordered, and `reorder(order)` is called for the caller's own
+// per-slot data, new slot i being old slot order[i]. Sequential and
+// deterministic: it depends on the records of `cm` only.
+template <class Compact, class Reorder>
+Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart,
+                                   const Reorder& reorder, std::size_t tile_size = visit_tile_size)
+{
+  constexpr std::uint32_t none = 0xFFFFFFFFu;
+  const std::size_t n = cm.number_of_free_vertices();
+  tile_size = (std::max)(std::min(tile_size, std::size_t(0xFFFF)), std::size_t(1)); // colours fit 16 bits
+  // The free neighbours of a slot, as slots: its ring, and what its checks read beyond it.
+  auto for_each_free_neighbour = [&](std::size_t slot, auto&& body) {
+    for(std::uint32_t w : cm.ring(slot))
+    {
+      const std::uint32_t other = cm.slot_of_index(w);
+      if(other != Compact::no_slot) body(other);
+    }
+    if(!also_apart.empty())
+      for(std::uint32_t w : also_apart[slot])
+      {
+        const std::uint32_t other = cm.slot_of_index(w);
+        if(other != Compact::no_slot) body(other);
+      }
+  };
+
+  // Tiles, grown breadth-first: `grown` lists the slots tile by tile, each tile
+  // in the order it was reached.
+  std::vector<std::uint32_t> tile_of(n, none);
+  std::vector<std::uint32_t> grown;
+  grown.reserve(n);
+  std::vector<std::uint32_t> tile_first{0};
+  for(std::size_t seed = 0; seed < n; ++seed)
+  {
+    if(tile_of[seed] != none) continue;
+    const std::uint32_t tile = std::uint32_t(tile_first.size() - 1);
+    const std::size_t first = grown.size();
+    tile_of[seed] = tile;
+    grown.push_back(std::uint32_t(seed));
+    for(std::size_t next = first; next < grown.size() && grown.size() - first < tile_size; ++next)
+      for_each_free_neighbour(grown[next], [&](std::uint32_t other) {
+        if(tile_of[other] != none || grown.size() - first >= tile_size) return;
+        tile_of[other] = tile;
+        grown.push_back(other);
+      });
+    tile_first.push_back(std::uint32_t(grown.size()));
+  }
+  const std::size_t tiles = tile_first.size() - 1;
+
+  // Rounds: greedy colours of the tiles, in tile order, apart from the
+  // neighbouring tiles coloured before. `seen_by[u]` is the last tile that
+  // marked tile u as a neighbour, so that each is counted once.
+  std::vector<std::uint32_t> round_of(tiles, 0);
+  std::size_t rounds = 0;
+  {
+    std::vector<std::uint32_t> seen_by(tiles, none);
+    boost::container::small_vector<char, 32> used;
+    for(std::size_t t = 0; t < tiles; ++t)
+    {
+      used.assign(rounds + 1, 0);
+      for(std::size_t i = tile_first[t]; i < tile_first[t + 1]; ++i)
+        for_each_free_neighbour(grown[i], [&](std::uint32_t other) {
+          const std::uint32_t u = tile_of[other];
+          if(u < t && seen_by[u] != t)
+          {
+            seen_by[u] = std::uint32_t(t);
+            used[round_of[u]] = 1;
+          }
+        });
+      std::uint32_t r = 0;
+      while(used[r]) ++r;
+      round_of[t] = r;
+      rounds = (std::max)(rounds, std::size_t(r) + 1);
+    }
+  }
+  std::vector<std::uint32_t>().swap(tile_of);
+
+  // The new slots: round by round, tiles in tile order within a round.
+  Visit_schedule schedule;
+  std::vector<std::uint32_t> by_round(tiles);
+  for(std::size_t t = 0; t < tiles; ++t) by_round[t] = std::uint32_t(t);
+  std::stable_sort(by_round.begin(), by_round.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return round_of[a] < round_of[b]; });
+  std::vector<std::uint32_t> order;
+  order.reserve(n);
+  for(std::size_t i = 0; i < tiles; ++i)
+  {
+    const std::uint32_t t = by_round[i];
+    order.insert(order.end(), grown.begin() + tile_first[t], grown.begin() + tile_first[t + 1]);
+    schedule.tile_start.push_back(std::uint32_t(order.size()));
+    if(i + 1 == tiles || round_of[by_round[i + 1]] != round_of[t]) schedule.round_start.push_back(std::uint32_t(i + 1));
+  }
+  std::vector<std::uint32_t>().swap(grown);
+  cm.reorder_free_vertices(order);
+  if(!also_apart.empty())
+  {
+    std::vector<std::vector<std::uint32_t>> to(n);
+    for(std::size_t i = 0; i < n; ++i) to[i].swap(also_apart[order[i]]);
+    also_apart.swap(to);
+  }
+  reorder(order);
+  std::vector<std::uint32_t>().swap(order);
+
+  // Classes within each tile, now a range of slots: greedy in slot order,
+  // apart from the neighbours of the same tile coloured before.
+  schedule.colour.assign(n, 0);
+  schedule.classes = n > 0 ? 1 : 0;
+  boost::container::small_vector<char, 32> used;
+  for(std::size_t t = 0; t < schedule.number_of_tiles(); ++t)
+  {
+    const std::uint32_t first = schedule.tile_start[t];
+    for(std::uint32_t slot = first; slot != schedule.tile_start[t + 1]; ++slot)
+    {
+      used.assign(schedule.classes + 1, 0);
+      for_each_free_neighbour(slot, [&](std::uint32_t other) {
+        if(other >= first && other < slot) used[schedule.colour[other]] = 1;
+      });
+      std::size_t c = 0;
+      while(used[c]) ++c;
+      schedule.colour[slot] = std::uint16_t(c);
+      schedule.classes = (std::max)(schedule.classes, c + 1);
+    }
+  }
+  return schedule;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_improvement
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_VISIT_SCHEDULE_H
