@@ -195,13 +195,57 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
     before.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
     cm.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
     const std::size_t n = cm.number_of_free_vertices();
-    std::vector<std::vector<std::uint32_t>> nothing_apart;
+    // On the sphere, vertices to keep apart beyond the ring (as the crease check
+    // asks): pairs of far slots, both ways, as vertex indices.
+    std::vector<std::vector<std::uint32_t>> apart;
+    if(mp == &sphere)
+    {
+      apart.resize(n);
+      for(std::size_t a = 0; a < n; ++a)
+      {
+        const std::size_t b = (a * 7 + 13) % n;
+        if(b == a) continue;
+        apart[a].push_back(before.free_index(b));
+        apart[b].push_back(before.free_index(a));
+      }
+    }
+    const std::vector<std::vector<std::uint32_t>> apart_before = apart;
+    std::vector<std::vector<std::uint32_t>> apart_in_parallel = apart;
     std::vector<std::uint32_t> order;
     constexpr std::size_t tile_size = 64; // many tiles and rounds on a small mesh
     const auto schedule = SMI::internal::make_visit_schedule(
-      cm, nothing_apart, [&](const std::vector<std::uint32_t>& o) { order = o; }, tile_size);
+      cm, apart, [&](const std::vector<std::uint32_t>& o) { order = o; }, false, tile_size);
     ASSERT_EQ(order.size(), n) << name;
     ASSERT_EQ(cm.number_of_free_vertices(), n) << name;
+#ifdef CGAL_LINKED_WITH_TBB
+    {
+      // On two threads: the same schedule and the same new slots.
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+      Compact other(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+      other.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
+      std::vector<std::uint32_t> other_order;
+      const auto in_parallel = SMI::internal::make_visit_schedule(
+        other, apart_in_parallel, [&](const std::vector<std::uint32_t>& o) { other_order = o; }, true, tile_size);
+      EXPECT_EQ(apart_in_parallel, apart) << name;
+      EXPECT_EQ(other_order, order) << name;
+      EXPECT_EQ(in_parallel.tile_start, schedule.tile_start) << name;
+      EXPECT_EQ(in_parallel.round_start, schedule.round_start) << name;
+      EXPECT_EQ(in_parallel.colour, schedule.colour) << name;
+      EXPECT_EQ(in_parallel.classes_of_tile, schedule.classes_of_tile) << name;
+      EXPECT_EQ(in_parallel.classes, schedule.classes) << name;
+      for(std::size_t slot = 0; slot < n; ++slot)
+      {
+        ASSERT_EQ(other.free_vertex(slot), cm.free_vertex(slot)) << name;
+        ASSERT_EQ(std::vector<std::uint32_t>(other.ring(slot).begin(), other.ring(slot).end()),
+                  std::vector<std::uint32_t>(cm.ring(slot).begin(), cm.ring(slot).end())) << name;
+        ASSERT_EQ(std::vector<std::uint32_t>(other.star(slot).begin(), other.star(slot).end()),
+                  std::vector<std::uint32_t>(cm.star(slot).begin(), cm.star(slot).end())) << name;
+        if(cm.has_star_places(slot))
+          for(std::size_t j = 0; j < cm.star(slot).size(); ++j)
+            ASSERT_EQ(other.star_places(slot)[j], cm.star_places(slot)[j]) << name;
+      }
+    }
+#endif
     EXPECT_GT(schedule.number_of_rounds(), 1u) << name;
     EXPECT_GT(schedule.classes, 1u) << name;
 
@@ -249,14 +293,27 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
       {
         ASSERT_LT(schedule.tile_start[t], schedule.tile_start[t + 1]) << name;
         ASSERT_LE(schedule.tile_start[t + 1] - schedule.tile_start[t], tile_size) << name;
+        ASSERT_LE(schedule.classes_of_tile[t], schedule.classes) << name;
         for(std::size_t slot = schedule.tile_start[t]; slot < schedule.tile_start[t + 1]; ++slot)
         {
           tile_of[slot] = t;
           round_of[slot] = r;
-          ASSERT_LT(schedule.colour[slot], schedule.classes);
+          ASSERT_LT(schedule.colour[slot], schedule.classes_of_tile[t]);
         }
       }
-    // Apart: the free corners of every face.
+    // Apart: the vertices of `apart`, moved with their slots...
+    ASSERT_EQ(apart.size(), apart_before.size()) << name;
+    for(std::size_t slot = 0; slot < apart.size(); ++slot)
+    {
+      ASSERT_EQ(apart[slot], apart_before[order[slot]]) << name;
+      for(std::uint32_t w : apart[slot])
+      {
+        const std::uint32_t other = cm.slot_of_index(w);
+        if(round_of[slot] == round_of[other]) ASSERT_EQ(tile_of[slot], tile_of[other]) << name << ": apart, yet in two tiles of a round";
+        if(tile_of[slot] == tile_of[other]) ASSERT_NE(schedule.colour[slot], schedule.colour[other]) << name << ": apart, yet in one class";
+      }
+    }
+    // ... and the free corners of every face.
     for(auto f : faces(m))
     {
       std::vector<std::uint32_t> slots;
@@ -366,9 +423,38 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
     std::vector<vertex_descriptor> candidates(vertices(m).begin(), vertices(m).end());
     std::reverse(candidates.begin(), candidates.end()); // the caller's order, not the index order
     Compact sequential(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
-    Compact parallel(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
-    sequential.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    // The face corners read in parallel (a mesh of one face degree) or, for the mixed one, one by one.
+    Compact parallel(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m), true);
+    ASSERT_EQ(parallel.number_of_face_indices(), sequential.number_of_face_indices()) << name;
+    for(std::uint32_t f = 0; f < sequential.number_of_face_indices(); ++f)
+      ASSERT_EQ(std::vector<std::uint32_t>(parallel.corners_of(f).begin(), parallel.corners_of(f).end()),
+                std::vector<std::uint32_t>(sequential.corners_of(f).begin(), sequential.corners_of(f).end()))
+        << name << " face " << f;
+    // The reference normals too, with folded faces (their sound neighbours give them their normal).
+    {
+      Mesh folded = m;
+      for(auto v : vertices(folded))
+        if(std::size_t(v) % 11 == 0 && !folded.is_border(v))
+          folded.point(v) = folded.point(v) + Vector(0.04 * std::cos(double(v)), 0.04 * std::sin(double(v)), 0);
+      const Compact one(folded, get(CGAL::vertex_point, folded), get(CGAL::vertex_index, folded),
+                        get(CGAL::face_index, folded));
+      const auto a = SMI::internal::compute_reference_normals_of_copy<SMI::internal::Vec3f>(
+        folded, one, get(CGAL::face_index, folded), false);
+      const auto b = SMI::internal::compute_reference_normals_of_copy<SMI::internal::Vec3f>(
+        folded, one, get(CGAL::face_index, folded), true);
+      ASSERT_EQ(a.normal_of_face.size(), b.normal_of_face.size()) << name;
+      std::size_t unsound = 0; // faces that do not keep their own normal
+      for(std::size_t f = 0; f < a.normal_of_face.size(); ++f)
+      {
+        ASSERT_TRUE(a.normal_of_face[f].x == b.normal_of_face[f].x && a.normal_of_face[f].y == b.normal_of_face[f].y &&
+                    a.normal_of_face[f].z == b.normal_of_face[f].z) << name << " face " << f;
+        const SMI::internal::Vec3f own(SMI::internal::normalized(one.vector_area_of(std::uint32_t(f))));
+        unsound += own.x != a.normal_of_face[f].x || own.y != a.normal_of_face[f].y || own.z != a.normal_of_face[f].z;
+      }
+      EXPECT_GT(unsound, 0u) << name;
+    }
+    sequential.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
     parallel.add_free_vertices(candidates, is_curve_edge, keep, true, 7);
     const std::size_t n = sequential.number_of_free_vertices();
     ASSERT_EQ(parallel.number_of_free_vertices(), n) << name;

@@ -4,6 +4,7 @@
 #ifndef CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_COMPACT_MESH_H
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_COMPACT_MESH_H
 
+#include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
 #include <CGAL/Surface_mesh_improvement/internal/mesh_access.h>
 #include <CGAL/Surface_mesh_improvement/internal/signed_quality_kernels.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
@@ -20,6 +21,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
@@ -125,10 +127,14 @@ public:
   using halfedge_descriptor = typename GT::halfedge_descriptor;
   using face_descriptor = typename GT::face_descriptor;
 
-  Compact_mesh(const PolygonMesh& pmesh, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim)
+  // With `parallel`, the corners of a mesh whose faces all have as many
+  // corners are read on all TBB threads.
+  Compact_mesh(const PolygonMesh& pmesh, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
+               bool parallel = false)
     : pmesh_(pmesh), vpm_(vpm), vim_(vim), fim_(fim), points_(pmesh, vpm, vim)
   {
     const std::size_t face_count = index_bound(faces(pmesh), fim);
+    if(parallel && read_uniform_corners_in_parallel(face_count)) return;
     // One walk when the faces come in index order (Surface_mesh, and every
     // index map CGAL initialises); otherwise count first, then fill.
     corner_start_.clear();
@@ -343,27 +349,19 @@ public:
 
     // The same records with row i holding what row order[i] held (`order` a
     // permutation of the slots). Array by array, each given back once copied,
-    // as in joined(): at no moment are all the records held twice.
-    void reorder(const std::vector<std::uint32_t>& order)
+    // as in joined(): at no moment are all the records held twice. With
+    // `parallel`, each array is copied on all TBB threads.
+    void reorder(const std::vector<std::uint32_t>& order, bool parallel)
     {
       const std::size_t n = order.size();
       // Per-slot arrays (lazy ones stay empty).
       const auto per_slot = [&](auto& values) {
         if(values.empty()) return;
-        std::decay_t<decltype(values)> to;
-        to.reserve(n);
-        for(std::uint32_t slot : order) to.push_back(values[slot]);
+        std::decay_t<decltype(values)> to(n);
+        for_each_index(n, parallel, [&](std::size_t i) { to[i] = values[order[i]]; });
         values.swap(to);
       };
-      // Per-entry arrays, of rows starting at `starts` (the old starts).
-      const auto per_entry = [&](auto& values, const std::vector<std::uint32_t>& starts) {
-        if(values.empty()) return;
-        std::decay_t<decltype(values)> to;
-        to.reserve(values.size());
-        for(std::uint32_t slot : order)
-          to.insert(to.end(), values.begin() + starts[slot], values.begin() + starts[slot + 1]);
-        values.swap(to);
-      };
+      // The row starts in the new order, from the old ones.
       const auto new_starts = [&](const std::vector<std::uint32_t>& starts) {
         std::vector<std::uint32_t> to;
         to.reserve(n + 1);
@@ -371,42 +369,47 @@ public:
         for(std::uint32_t slot : order) to.push_back(to.back() + starts[slot + 1] - starts[slot]);
         return to;
       };
-      // Stored places: from the first STORED vertex of the new order on.
+      // Per-entry arrays, of rows at `from` (the old starts) going to `to` (the new ones).
+      const auto per_entry = [&](auto& values, const std::vector<std::uint32_t>& from,
+                                 const std::vector<std::uint32_t>& to) {
+        if(values.empty()) return;
+        std::decay_t<decltype(values)> moved(values.size());
+        for_each_index(n, parallel, [&](std::size_t i) {
+          std::copy(values.begin() + from[order[i]], values.begin() + from[order[i] + 1], moved.begin() + to[i]);
+        });
+        values.swap(moved);
+      };
+      const std::vector<std::uint32_t> ring_start = new_starts(ring.start);
+      const bool shared = star.start.empty();
+      const std::vector<std::uint32_t> star_start = shared ? std::vector<std::uint32_t>() : new_starts(star.start);
+      const std::vector<std::uint32_t>& old_star = shared ? ring.start : star.start;
+      const std::vector<std::uint32_t>& new_star = shared ? ring_start : star_start;
+      // Stored places: from the first STORED vertex of the new order on; the
+      // entries of the other vertices after it are never read.
       if(!star_corner.empty())
       {
-        const std::vector<std::uint32_t>& starts = star.start.empty() ? ring.start : star.start;
-        std::size_t before = 0; // star entries in the new order before its first STORED vertex
         std::size_t i = 0;
-        for(; i < n && layout[order[i]] != STORED; ++i) before += starts[order[i] + 1] - starts[order[i]];
-        std::vector<Local_corners> to;
-        to.reserve(star.values.size() - before);
-        for(; i < n; ++i)
-        {
-          const std::uint32_t slot = order[i];
-          const std::size_t size = starts[slot + 1] - starts[slot];
-          if(layout[slot] == STORED) // at or after the old star_corner_first
-            to.insert(to.end(), star_corner.begin() + (starts[slot] - star_corner_first),
-                      star_corner.begin() + (starts[slot] - star_corner_first + size));
-          else
-            to.insert(to.end(), size, Local_corners{}); // never read
-        }
+        while(i < n && layout[order[i]] != STORED) ++i;
+        const std::size_t first = new_star[i];
+        std::vector<Local_corners> to(star.values.size() - first);
+        for_each_index(n - i, parallel, [&](std::size_t k) {
+          const std::uint32_t slot = order[i + k];
+          // Only STORED vertices' entries are read; one with no star face may
+          // come before the old star_corner_first.
+          if(layout[slot] != STORED || old_star[slot + 1] == old_star[slot]) return;
+          // A STORED vertex's entries are at or after the old star_corner_first.
+          std::copy(star_corner.begin() + (old_star[slot] - star_corner_first),
+                    star_corner.begin() + (old_star[slot + 1] - star_corner_first),
+                    to.begin() + (new_star[i + k] - first));
+        });
         star_corner.swap(to);
-        star_corner_first = before;
+        star_corner_first = first;
       }
-      per_entry(joined_by_edge, ring.start);
-      if(!star.start.empty())
-      {
-        per_entry(star.values, star.start);
-        std::vector<std::uint32_t> to = new_starts(star.start);
-        star.start.swap(to);
-      }
-      else
-        per_entry(star.values, ring.start);
-      per_entry(ring.values, ring.start);
-      {
-        std::vector<std::uint32_t> to = new_starts(ring.start);
-        ring.start.swap(to);
-      }
+      per_entry(joined_by_edge, ring.start, ring_start);
+      per_entry(star.values, old_star, new_star);
+      per_entry(ring.values, ring.start, ring_start);
+      ring.start = ring_start;
+      if(!shared) star.start = star_start;
       per_slot(layout);
       per_slot(fan_rotation);
       per_slot(free_vertex);
@@ -612,10 +615,10 @@ public:
   // order[i] (`order` a permutation of the slots). The engine visits its
   // vertices tile by tile (see Visit_schedule); with the records in that order,
   // a tile's rows are neighbours in memory (issue 6: cache misses).
-  void reorder_free_vertices(const std::vector<std::uint32_t>& order)
+  void reorder_free_vertices(const std::vector<std::uint32_t>& order, bool parallel = false)
   {
     CGAL_precondition(order.size() == r_.free_vertex.size());
-    r_.reorder(order);
+    r_.reorder(order, parallel);
     for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
   }
 
@@ -798,6 +801,46 @@ private:
   std::size_t face_count_after_release_ = 0;
   const std::vector<Vec3f>* reference_normals_ = nullptr;
 
+  // The corners of every face, on all TBB threads, when the face indices are
+  // 0 .. face_count - 1 and every face has as many corners as the first (a
+  // triangle or a quad mesh); false, with nothing kept, otherwise.
+  bool read_uniform_corners_in_parallel(std::size_t face_count)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    std::vector<face_descriptor> listed(faces(pmesh_).begin(), faces(pmesh_).end());
+    if(listed.size() != face_count || face_count == 0) return false;
+    const std::size_t d = halfedges_around_face(halfedge(listed.front(), pmesh_), pmesh_).size();
+    if(d == 0 || d > 0xFFFF) return false;
+    corner_.assign(d * face_count, 0);
+    std::atomic<bool> uniform(true);
+    for_each_index(face_count, true, [&](std::size_t i) {
+      const std::size_t f = get(fim_, listed[i]);
+      if(f >= face_count)
+      {
+        uniform = false;
+        return;
+      }
+      std::size_t k = 0;
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(listed[i], pmesh_), pmesh_))
+      {
+        if(k < d) corner_[d * f + k] = std::uint32_t(get(vim_, target(h, pmesh_)));
+        ++k;
+      }
+      if(k != d) uniform = false;
+    });
+    if(!uniform)
+    {
+      std::vector<std::uint32_t>().swap(corner_);
+      return false;
+    }
+    uniform_degree_ = std::uint32_t(d);
+    std::vector<std::uint32_t>().swap(corner_start_);
+    return true;
+#else
+    (void)face_count;
+    return false;
+#endif
+  }
   void drop_corner_starts_if_uniform()
   {
     corner_.shrink_to_fit(); // reserved for triangles: quads overran it

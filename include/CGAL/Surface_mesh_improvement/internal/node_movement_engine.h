@@ -120,7 +120,9 @@ struct Has_projection<Rule, vertex_descriptor, Compact,
 // corners() and vector_area(), or star_normal() without reference normals).
 // A rule that states `static constexpr bool reads_face_corners = false` reads
 // rings, positions and, with the quality check on, star normals only; the
-// engine then gives the face records back once the check is set up.
+// engine then gives the face records back once the check is set up, and
+// numbers the star faces in its own visiting order: such a rule must not take
+// the numbers of star() for the face index map's either.
 template <class Rule, class = void>
 struct Reads_face_corners : std::true_type
 {
@@ -180,7 +182,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   using FT = typename GeomTraits::FT;
 
   Improvement_report report;
-  Compact cm(pmesh, vpm, vim, fim);
+  Compact cm(pmesh, vpm, vim, fim, settings.parallel);
   // The caller's vertices that may move: not constrained, not isolated, each once.
   std::vector<vertex_descriptor> candidates;
   {
@@ -355,7 +357,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     std::vector<std::vector<std::uint32_t>> to(n_free);
     for(std::size_t i = 0; i < n_free; ++i) to[i].swap(creases_of[order[i]]);
     creases_of.swap(to);
-  });
+  }, settings.parallel);
   if(cm.face_corners_released())
   {
     // The faces numbered in the visiting order (by the first star that lists

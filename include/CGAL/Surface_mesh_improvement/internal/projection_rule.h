@@ -474,7 +474,9 @@ public:
   }
 
   // The star of `v` is read from the engine's working copy, which numbers the
-  // faces as the face index map does.
+  // faces as the face index map does as long as the rule reads face corners
+  // (see Reads_face_corners in node_movement_engine.h): this wrapper must not
+  // state `reads_face_corners = false`.
   template <class vertex_descriptor, class Compact>
   void project(vertex_descriptor v, const Compact& mesh, Vec3& p) const
   {

@@ -73,7 +73,7 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   std::vector<Normal>& unit = result.normal_of_face;
   constexpr std::size_t block = 4096;
   std::vector<Vec3> block_area((face_count + block - 1) / block);
-  for_each_index(block_area.size(), parallel, [&](std::size_t b) {
+  for_each_index(block_area.size(), parallel, 1, [&](std::size_t b) {
     Vec3 sum;
     for(std::size_t i = b * block; i < (std::min)(face_count, (b + 1) * block); ++i)
     {
@@ -110,26 +110,29 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   }
 
   // Sound faces: not degenerate, and not turned against their edge neighbours.
+  // Face by face, on all TBB threads when `parallel`: each writes its own flag.
+  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+  const std::vector<face_descriptor> listed(faces(pmesh).begin(), faces(pmesh).end());
   std::vector<char> sound(face_count, 0);
-  for(auto f : faces(pmesh))
-  {
+  for_each_index(listed.size(), parallel, [&](std::size_t k) {
+    const face_descriptor f = listed[k];
     const std::uint32_t i = std::uint32_t(get(fim, f));
     const Vec3 n = unit[i];
-    if(n == Vec3() || cm.signed_quality_of(i, n) < sound_face_min_quality) continue;
+    if(n == Vec3() || cm.signed_quality_of(i, n) < sound_face_min_quality) return;
     Vec3 neighbours;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
       if(!is_border(opposite(h, pmesh), pmesh))
         neighbours += Vec3(unit[get(fim, face(opposite(h, pmesh), pmesh))]);
     sound[i] = dot(n, neighbours) >= 0;
-  }
+  });
 
   // An unsound face takes the area-weighted normal of the sound faces around
   // it; it reads the vector areas of sound faces only (recomputed), so
-  // replacing the unit normals of unsound faces in place is safe.
-  for(auto f : faces(pmesh))
-  {
+  // replacing the unit normals of unsound faces in place is safe, in any order.
+  for_each_index(listed.size(), parallel, [&](std::size_t k) {
+    const face_descriptor f = listed[k];
     const std::size_t i = get(fim, f);
-    if(sound[i]) continue;
+    if(sound[i]) return;
     Vec3 from_sound, from_all;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
       for(auto g : CGAL::faces_around_target(h, pmesh))
@@ -144,7 +147,7 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
     if(n == Vec3()) n = normalized(from_all);
     if(n == Vec3()) n = normalized(cm.vector_area_of(std::uint32_t(i)));
     result.normal_of_face[i] = stored(n);
-  }
+  });
   return result;
 }
 

@@ -4,6 +4,8 @@
 #ifndef CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_VISIT_SCHEDULE_H
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_VISIT_SCHEDULE_H
 
+#include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
+
 #include <boost/container/small_vector.hpp>
 
 #include <algorithm>
@@ -16,16 +18,22 @@ namespace CGAL {
 namespace Surface_mesh_improvement {
 namespace internal {
 
-// How many free vertices a tile of the visit schedule holds at most. The data
-// a tile's visits touch (positions, rings, stars, reference normals and
-// qualities: about 150 bytes a vertex) then stays in a core's L2 cache while
-// the tile's colour classes are swept one after the other (issue 6).
-constexpr std::size_t visit_tile_size = 2048;
+// How many free vertices a tile of the visit schedule holds at most, for `n`
+// free vertices: 2048, so that the data a tile's visits touch (positions,
+// rings, stars, reference normals and qualities: about 150 bytes a vertex)
+// stays in a core's L2 cache while the tile's colour classes are swept one
+// after the other (issue 6); fewer on a small mesh (about n / 64, at least
+// 256), so that a round still holds enough tiles for the threads to share.
+// It depends on the mesh only, never on the thread count.
+inline std::size_t visit_tile_size(std::size_t n)
+{
+  return (std::min)(std::size_t(2048), (std::max)(std::size_t(256), n / 64));
+}
 
 // The order in which the engine visits the free vertices in a pass.
 //
 // The free vertices are cut into tiles, connected patches of at most
-// `visit_tile_size` vertices grown breadth-first from the smallest slot not
+// `visit_tile_size(n)` vertices grown breadth-first from the smallest slot not
 // yet taken. Tiles are coloured so that no two tiles of one colour (one
 // *round*) hold neighbours: no vertex of one is in the ring (or in
 // `also_apart`) of a vertex of the other. A pass runs the rounds in turn; in a
@@ -37,7 +45,8 @@ constexpr std::size_t visit_tile_size = 2048;
 // The free vertices get new slots in this order (round by round, tile by tile,
 // each tile in the order it grew), so a tile is a range of slots: its records
 // are neighbours in memory, and the cache holds them from one class sweep to
-// the next. Threads synchronise once per round rather than once per class.
+// the next. Threads synchronise once per round (with a progress callback, once
+// per block of tiles) rather than once per class.
 // (Colour classes of the whole mesh, before, read every record of the mesh
 // once per class, most of them a cache miss on a large mesh: issue 6.)
 struct Visit_schedule
@@ -49,7 +58,8 @@ struct Visit_schedule
   // The class of each slot within its tile. Below the tile size: a greedy
   // colour is at most the number of neighbours coloured before it.
   std::vector<std::uint16_t> colour;
-  std::size_t classes = 0; // the most classes of a tile
+  std::vector<std::uint16_t> classes_of_tile; // how many classes each tile has
+  std::size_t classes = 0;                     // the most classes of a tile
 
   std::size_t number_of_tiles() const { return tile_start.size() - 1; }
   std::size_t number_of_rounds() const { return round_start.size() - 1; }
@@ -58,7 +68,7 @@ struct Visit_schedule
   template <class Visit>
   void for_each_in_tile(std::size_t t, const Visit& visit) const
   {
-    for(std::uint16_t c = 0; c < classes; ++c)
+    for(std::uint16_t c = 0; c < classes_of_tile[t]; ++c)
       for(std::uint32_t slot = tile_start[t]; slot != tile_start[t + 1]; ++slot)
         if(colour[slot] == c) visit(slot, c);
   }
@@ -67,14 +77,17 @@ struct Visit_schedule
 // Builds the schedule of the free vertices of `cm` and gives them their new
 // slots (see Visit_schedule): `cm`'s records and `also_apart` (per slot; may
 // be empty) are reordered, and `reorder(order)` is called for the caller's own
-// per-slot data, new slot i being old slot order[i]. Sequential and
-// deterministic: it depends on the records of `cm` only.
+// per-slot data, new slot i being old slot order[i]. Deterministic: it
+// depends on the records of `cm` only, not on `parallel` (whether the steps
+// that allow it run on all TBB threads). `tile_size` 0 stands for
+// visit_tile_size(n).
 template <class Compact, class Reorder>
 Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart,
-                                   const Reorder& reorder, std::size_t tile_size = visit_tile_size)
+                                   const Reorder& reorder, bool parallel = false, std::size_t tile_size = 0)
 {
   constexpr std::uint32_t none = 0xFFFFFFFFu;
   const std::size_t n = cm.number_of_free_vertices();
+  if(tile_size == 0) tile_size = visit_tile_size(n);
   tile_size = (std::max)(std::min(tile_size, std::size_t(0xFFFF)), std::size_t(1)); // colours fit 16 bits
   // The free neighbours of a slot, as slots: its ring, and what its checks read beyond it.
   auto for_each_free_neighbour = [&](std::size_t slot, auto&& body) {
@@ -115,31 +128,34 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   const std::size_t tiles = tile_first.size() - 1;
 
   // Rounds: greedy colours of the tiles, in tile order, apart from the
-  // neighbouring tiles coloured before. `seen_by[u]` is the last tile that
-  // marked tile u as a neighbour, so that each is counted once.
+  // neighbouring tiles coloured before. Each tile's earlier neighbours are
+  // listed first (in parallel: each tile writes its own list), then coloured.
+  std::vector<std::vector<std::uint32_t>> earlier_neighbours(tiles);
+  for_each_index(tiles, parallel, 1, [&](std::size_t t) {
+    std::vector<std::uint32_t>& list = earlier_neighbours[t];
+    for(std::size_t i = tile_first[t]; i < tile_first[t + 1]; ++i)
+      for_each_free_neighbour(grown[i], [&](std::uint32_t other) {
+        if(tile_of[other] < t) list.push_back(tile_of[other]);
+      });
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    list.shrink_to_fit();
+  });
   std::vector<std::uint32_t> round_of(tiles, 0);
   std::size_t rounds = 0;
   {
-    std::vector<std::uint32_t> seen_by(tiles, none);
     boost::container::small_vector<char, 32> used;
     for(std::size_t t = 0; t < tiles; ++t)
     {
       used.assign(rounds + 1, 0);
-      for(std::size_t i = tile_first[t]; i < tile_first[t + 1]; ++i)
-        for_each_free_neighbour(grown[i], [&](std::uint32_t other) {
-          const std::uint32_t u = tile_of[other];
-          if(u < t && seen_by[u] != t)
-          {
-            seen_by[u] = std::uint32_t(t);
-            used[round_of[u]] = 1;
-          }
-        });
+      for(std::uint32_t u : earlier_neighbours[t]) used[round_of[u]] = 1;
       std::uint32_t r = 0;
       while(used[r]) ++r;
       round_of[t] = r;
       rounds = (std::max)(rounds, std::size_t(r) + 1);
     }
   }
+  std::vector<std::vector<std::uint32_t>>().swap(earlier_neighbours);
   std::vector<std::uint32_t>().swap(tile_of);
 
   // The new slots: round by round, tiles in tile order within a round.
@@ -158,7 +174,7 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
     if(i + 1 == tiles || round_of[by_round[i + 1]] != round_of[t]) schedule.round_start.push_back(std::uint32_t(i + 1));
   }
   std::vector<std::uint32_t>().swap(grown);
-  cm.reorder_free_vertices(order);
+  cm.reorder_free_vertices(order, parallel);
   if(!also_apart.empty())
   {
     std::vector<std::vector<std::uint32_t>> to(n);
@@ -169,25 +185,30 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   std::vector<std::uint32_t>().swap(order);
 
   // Classes within each tile, now a range of slots: greedy in slot order,
-  // apart from the neighbours of the same tile coloured before.
+  // apart from the neighbours of the same tile coloured before. Tile by tile,
+  // in parallel: a tile reads and writes the colours of its own slots only.
   schedule.colour.assign(n, 0);
-  schedule.classes = n > 0 ? 1 : 0;
-  boost::container::small_vector<char, 32> used;
-  for(std::size_t t = 0; t < schedule.number_of_tiles(); ++t)
-  {
+  std::vector<std::uint16_t>& classes_of_tile = schedule.classes_of_tile;
+  classes_of_tile.assign(schedule.number_of_tiles(), 0);
+  for_each_index(schedule.number_of_tiles(), parallel, 1, [&](std::size_t t) {
     const std::uint32_t first = schedule.tile_start[t];
+    boost::container::small_vector<char, 32> used;
+    std::size_t classes = 1;
     for(std::uint32_t slot = first; slot != schedule.tile_start[t + 1]; ++slot)
     {
-      used.assign(schedule.classes + 1, 0);
+      used.assign(classes + 1, 0);
       for_each_free_neighbour(slot, [&](std::uint32_t other) {
         if(other >= first && other < slot) used[schedule.colour[other]] = 1;
       });
       std::size_t c = 0;
       while(used[c]) ++c;
       schedule.colour[slot] = std::uint16_t(c);
-      schedule.classes = (std::max)(schedule.classes, c + 1);
+      classes = (std::max)(classes, c + 1);
     }
-  }
+    classes_of_tile[t] = std::uint16_t(classes);
+  });
+  schedule.classes = 0;
+  for(std::uint16_t c : classes_of_tile) schedule.classes = (std::max)(schedule.classes, std::size_t(c));
   return schedule;
 }
 
