@@ -169,7 +169,9 @@ void make_record_test_meshes(std::size_t n, Mesh& triangles, Mesh& quads, Mesh& 
 // The schedule gives the free vertices new slots tile by tile: every record
 // moves with its vertex (rings, stars, edge flags, curves, places, fans and
 // stored ones), and what may run concurrently is apart: no face has corners in
-// two tiles of one round, nor two corners of one class in one tile.
+// two tiles of one round, nor two corners of one class in one tile. The faces,
+// numbered by the first star row that lists them, get the same numbers on two
+// threads.
 TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
 {
   Mesh triangles, quads, mixed;
@@ -301,6 +303,36 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
           ASSERT_LT(schedule.colour[slot], schedule.classes_of_tile[t]);
         }
       }
+    // The faces numbered by the first star row that lists them (TD's fast
+    // path, once the face corners are given back), the same on two threads.
+    ASSERT_TRUE(cm.every_star_has_places()) << name;
+    {
+      std::vector<std::uint32_t> expected(cm.number_of_face_indices(), Compact::no_slot);
+      std::uint32_t next = 0;
+      std::vector<std::vector<std::uint32_t>> stars(n);
+      for(std::size_t slot = 0; slot < n; ++slot)
+        for(std::uint32_t f : cm.star(slot))
+        {
+          stars[slot].push_back(f);
+          if(expected[f] == Compact::no_slot) expected[f] = next++;
+        }
+      Compact one = cm, two = cm;
+      one.release_face_corners();
+      two.release_face_corners();
+      EXPECT_EQ(one.renumber_star_faces(false), expected) << name;
+#ifdef CGAL_LINKED_WITH_TBB
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+#endif
+      EXPECT_EQ(two.renumber_star_faces(true), expected) << name;
+      for(const Compact* c : {&one, &two})
+      {
+        ASSERT_EQ(c->number_of_face_indices(), next) << name;
+        for(std::size_t slot = 0; slot < n; ++slot)
+          for(std::size_t j = 0; j < stars[slot].size(); ++j)
+            ASSERT_EQ(c->star(slot)[j], expected[stars[slot][j]]) << name;
+      }
+    }
+
     // Apart: the vertices of `apart`, moved with their slots...
     ASSERT_EQ(apart.size(), apart_before.size()) << name;
     for(std::size_t slot = 0; slot < apart.size(); ++slot)

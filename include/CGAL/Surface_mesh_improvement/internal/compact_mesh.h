@@ -748,19 +748,72 @@ public:
   // mesh's face indices (issue 6: cache misses). Returns the new number of
   // each face by its old index, `no_slot` for none. Only once the face
   // records, kept by the old indices, are released (release_face_corners()).
-  std::vector<std::uint32_t> renumber_star_faces()
+  //
+  // The first row to list a face is that of its free corner of smallest slot
+  // (every free corner's star holds the face), so with `parallel` the slots
+  // count and number the faces they list first on all TBB threads: the same
+  // numbers as the scan of one row after the other.
+  std::vector<std::uint32_t> renumber_star_faces(bool parallel = false)
   {
     CGAL_precondition(face_corners_released_);
+    const std::size_t n = r_.free_vertex.size();
     std::vector<std::uint32_t> new_number(face_count_after_release_, no_slot);
-    std::uint32_t next = 0;
-    for(std::uint32_t& f : r_.star.values)
+    if(!parallel)
     {
-      std::uint32_t& number = new_number[f];
-      if(number == no_slot) number = next++;
-      f = number;
+      // One scan of the rows: fewer steps than the three below.
+      std::uint32_t next = 0;
+      for(std::uint32_t& f : r_.star.values)
+      {
+        std::uint32_t& number = new_number[f];
+        if(number == no_slot) number = next++;
+        f = number;
+      }
+      face_count_after_release_ = next;
+      return new_number;
     }
-    face_count_after_release_ = next;
+    // first_of_slot[slot + 1]: the faces the slot lists first; then their prefix sums.
+    std::vector<std::uint32_t> first_of_slot(n + 1, 0);
+    const auto for_each_first = [&](std::size_t slot, auto&& body) {
+      Local_corners fan_places[max_fan];
+      const Local_corners* places = star_places(slot).all(fan_places);
+      const std::uint32_t begin = r_.star_begin(slot), end = r_.star_begin(slot + 1);
+      for(std::uint32_t k = begin; k != end; ++k)
+        if(lists_first(slot, k - begin, places)) body(r_.star.values[k]);
+    };
+    for_each_index(n, parallel, [&](std::size_t slot) {
+      std::uint32_t count = 0;
+      for_each_first(slot, [&](std::uint32_t) { ++count; });
+      first_of_slot[slot + 1] = count;
+    });
+    for(std::size_t slot = 0; slot < n; ++slot) first_of_slot[slot + 1] += first_of_slot[slot];
+    for_each_index(n, parallel, [&](std::size_t slot) {
+      std::uint32_t next = first_of_slot[slot];
+      for_each_first(slot, [&](std::uint32_t f) { new_number[f] = next++; });
+    });
+    for_each_index(r_.star.values.size(), parallel, [&](std::size_t k) { r_.star.values[k] = new_number[r_.star.values[k]]; });
+    face_count_after_release_ = first_of_slot[n];
     return new_number;
+  }
+
+  // Whether the j-th star face of `slot` has no free corner of a smaller slot,
+  // so that this row is the first to list it. `places` are the star's places
+  // (star_places(slot).all()), or null to read the face's corners.
+  bool lists_first(std::size_t slot, std::size_t j, const Local_corners* places) const
+  {
+    const auto smaller = [&](std::uint32_t w) {
+      const std::uint32_t other = slot_of_index(w);
+      return w != r_.free_index[slot] && other != no_slot && other < slot;
+    };
+    if(places)
+    {
+      const Index_span ring = this->ring(slot);
+      for(std::uint8_t place : places[j])
+        if(place != no_local_corner && place != 0 && smaller(ring[place - 1])) return false;
+      return true;
+    }
+    for(std::uint32_t w : corners_of(r_.star.values[r_.star_begin(slot) + j]))
+      if(smaller(w)) return false;
+    return true;
   }
 
   bool face_corners_released() const { return face_corners_released_; }

@@ -364,10 +364,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     // them), so that the reference normals and qualities of a tile are
     // neighbours in memory: by the mesh's face indices, each was a cache miss
     // of its own on a large mesh (issue 6).
-    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces();
+    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces(settings.parallel);
     std::vector<Vec3f> renumbered(cm.number_of_face_indices());
-    for(std::size_t f = 0; f < new_number.size(); ++f)
+    for_each_index(new_number.size(), settings.parallel, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
+    });
     reference.swap(renumbered);
   }
 
@@ -381,26 +382,12 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, std::nan(""));
   if(settings.use_safety_constraints)
     for_each_index(n_free, settings.parallel, [&](std::size_t slot) {
-      const Index_span star = cm.star(slot), ring = cm.ring(slot);
-      const bool places = cm.has_star_places(slot);
+      const Index_span star = cm.star(slot);
       typename Compact::Local_corners fan_places[Compact::max_fan];
-      const typename Compact::Local_corners* corners = places ? cm.star_places(slot).all(fan_places) : nullptr;
+      const typename Compact::Local_corners* places =
+        cm.has_star_places(slot) ? cm.star_places(slot).all(fan_places) : nullptr;
       for(std::size_t j = 0; j < star.size(); ++j)
-      {
-        bool first = true;
-        auto smaller_slot_at = [&](std::uint32_t w) {
-          const std::uint32_t other = cm.slot_of_index(w);
-          return w != cm.free_index(slot) && other != Compact::no_slot && other < slot;
-        };
-        if(corners)
-        {
-          for(std::uint8_t place : corners[j])
-            if(place != Compact::no_local_corner && place != 0 && smaller_slot_at(ring[place - 1])) first = false;
-        }
-        else
-          for(std::uint32_t w : cm.corners_of(star[j])) first = first && !smaller_slot_at(w);
-        if(first) quality[star[j]] = cm.star_face_quality(slot, j, reference[star[j]]);
-      }
+        if(cm.lists_first(slot, j, places)) quality[star[j]] = cm.star_face_quality(slot, j, reference[star[j]]);
     });
   auto mean_star_quality = [&]() {
     double sum = 0;
