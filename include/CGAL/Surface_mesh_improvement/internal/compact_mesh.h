@@ -608,7 +608,7 @@ public:
       r_.shrink_to_fit();
     }
     slot_of_index_.assign(points_.size(), no_slot);
-    for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
+    index_the_slots();
   }
 
   // Gives the free vertices new slots: slot i is the vertex that had slot
@@ -619,7 +619,7 @@ public:
   {
     CGAL_precondition(order.size() == r_.free_vertex.size());
     r_.reorder(order, parallel);
-    for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
+    index_the_slots();
   }
 
   // Makes the vertex of `slot` slide along the curve through vertex indices `a` and `b`.
@@ -893,6 +893,11 @@ private:
     (void)face_count;
     return false;
 #endif
+  }
+  // The slot of every free vertex's index (the others keep theirs, `no_slot`).
+  void index_the_slots()
+  {
+    for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
   }
   void drop_corner_starts_if_uniform()
   {

@@ -352,12 +352,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // The visiting order, which gives the free vertices new slots. Built before
   // the per-face and per-vertex state of the passes, so that its scratch is
   // not part of the peak memory of the call.
-  const Visit_schedule schedule = make_visit_schedule(cm, beyond_ring, [&](const std::vector<std::uint32_t>& order) {
-    if(creases_of.empty()) return;
-    std::vector<std::vector<std::uint32_t>> to(n_free);
-    for(std::size_t i = 0; i < n_free; ++i) to[i].swap(creases_of[order[i]]);
-    creases_of.swap(to);
-  }, settings.parallel);
+  const Visit_schedule schedule = make_visit_schedule(
+    cm, beyond_ring, [&](const std::vector<std::uint32_t>& order) { reorder_rows(creases_of, order); },
+    settings.parallel);
   if(cm.face_corners_released())
   {
     // The faces numbered in the visiting order (by the first star that lists

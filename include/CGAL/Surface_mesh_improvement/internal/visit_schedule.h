@@ -74,6 +74,17 @@ struct Visit_schedule
   }
 };
 
+// Per-slot rows (may be empty) in a new order of the slots: row i takes the
+// row of old slot order[i]. For the per-slot lists that go with the records
+// of a Compact_mesh when make_visit_schedule() gives them new slots.
+inline void reorder_rows(std::vector<std::vector<std::uint32_t>>& rows, const std::vector<std::uint32_t>& order)
+{
+  if(rows.empty()) return;
+  std::vector<std::vector<std::uint32_t>> to(order.size());
+  for(std::size_t i = 0; i < order.size(); ++i) to[i].swap(rows[order[i]]);
+  rows.swap(to);
+}
+
 // Builds the schedule of the free vertices of `cm` and gives them their new
 // slots (see Visit_schedule): `cm`'s records and `also_apart` (per slot; may
 // be empty) are reordered, and `reorder(order)` is called for the caller's own
@@ -175,12 +186,7 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   }
   std::vector<std::uint32_t>().swap(grown);
   cm.reorder_free_vertices(order, parallel);
-  if(!also_apart.empty())
-  {
-    std::vector<std::vector<std::uint32_t>> to(n);
-    for(std::size_t i = 0; i < n; ++i) to[i].swap(also_apart[order[i]]);
-    also_apart.swap(to);
-  }
+  reorder_rows(also_apart, order);
   reorder(order);
   std::vector<std::uint32_t>().swap(order);
 
