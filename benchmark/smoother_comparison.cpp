@@ -586,9 +586,11 @@ int main(int argc, char** argv)
             << format("%.2f", vertex_iterations / r.seconds / 1e6) << " | "
             << format("%.0f", r.seconds / vertex_iterations * 1e9) << " | "
             << format("%.2f", rows.front().seconds / r.seconds) << " | " << r.load << " |\n";
-    table << "\nSet-up of a TD call (a call with 0 passes: working copy, reference normals, colouring, write-back): "
-          << format("%.3f", td_setup) << " s, so about " << format("%.3f", (rows.front().seconds - td_setup) / passes)
-          << " s per pass.\n";
+    table << "\nSet-up of a TD call, as far as a call with 0 passes goes (the working copy and the walks around the "
+             "vertices; such a call returns before the reference normals, the visit schedule and the quality cache, "
+             "which the phases below count with pass 1): "
+          << format("%.3f", td_setup) << " s, so the rest of a call takes about "
+          << format("%.3f", (rows.front().seconds - td_setup) / passes) << " s per pass.\n";
     if(phases.size() == passes + 1)
     {
       table << "Phases of one TD call (1 thread, once, with a progress callback: the engine then writes the positions "

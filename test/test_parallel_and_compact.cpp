@@ -304,7 +304,7 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
         }
       }
     // The faces numbered by the first star row that lists them (TD's fast
-    // path, once the face corners are given back), the same on two threads.
+    // path, once the face corners are given back).
     ASSERT_TRUE(cm.every_star_has_places()) << name;
     {
       std::vector<std::uint32_t> expected(cm.number_of_face_indices(), Compact::no_slot);
@@ -316,21 +316,13 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
           stars[slot].push_back(f);
           if(expected[f] == Compact::no_slot) expected[f] = next++;
         }
-      Compact one = cm, two = cm;
+      Compact one = cm;
       one.release_face_corners();
-      two.release_face_corners();
-      EXPECT_EQ(one.renumber_star_faces(false), expected) << name;
-#ifdef CGAL_LINKED_WITH_TBB
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-#endif
-      EXPECT_EQ(two.renumber_star_faces(true), expected) << name;
-      for(const Compact* c : {&one, &two})
-      {
-        ASSERT_EQ(c->number_of_face_indices(), next) << name;
-        for(std::size_t slot = 0; slot < n; ++slot)
-          for(std::size_t j = 0; j < stars[slot].size(); ++j)
-            ASSERT_EQ(c->star(slot)[j], expected[stars[slot][j]]) << name;
-      }
+      EXPECT_EQ(one.renumber_star_faces(), expected) << name;
+      ASSERT_EQ(one.number_of_face_indices(), next) << name;
+      for(std::size_t slot = 0; slot < n; ++slot)
+        for(std::size_t j = 0; j < stars[slot].size(); ++j)
+          ASSERT_EQ(one.star(slot)[j], expected[stars[slot][j]]) << name;
     }
 
     // Apart: the vertices of `apart`, moved with their slots...
@@ -384,8 +376,10 @@ TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
   // The crease check reads the corners of both faces of a feature edge, beyond
   // the ring: the visit schedule keeps those apart too.
   Mesh base;
-  // Over 8192 vertices: the set-up walks chunks of vertices in parallel too.
-  SMI::make_jittered_sphere(5, 1, 0.6, 9, base);
+  // Large enough for the set-up to run on the threads too (walks in chunks,
+  // reference normals, schedule): 40,962 vertices.
+  SMI::make_jittered_sphere(6, 1, 0.6, 9, base);
+  ASSERT_GE(num_vertices(base), SMI::internal::parallel_set_up_minimum);
   auto feature = base.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::size_t marked = 0;
   for(auto e : edges(base))

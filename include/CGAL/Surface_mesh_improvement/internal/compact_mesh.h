@@ -541,7 +541,9 @@ public:
   template <class IsCurveEdge>
   std::size_t add_and_classify(vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind)
   {
-    record(r_, v, is_curve_edge, kind);
+    Halfedges_in around;
+    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_)) around.push_back(h);
+    record(r_, v, around, is_curve_edge, kind);
     if(slot_of_index_.empty()) slot_of_index_.assign(points_.size(), no_slot);
     slot_of_index_[r_.free_index.back()] = std::uint32_t(r_.free_vertex.size() - 1);
     return r_.free_vertex.size() - 1;
@@ -568,14 +570,21 @@ public:
   {
     const auto add_range = [&](Free_vertex_records& r, std::size_t first, std::size_t last) {
       Vertex_kind kind;
-      for(std::size_t i = first; i < last; ++i)
+      std::array<Halfedges_in, walks_at_once> around;
+      for(std::size_t i = first; i < last; i += walks_at_once)
       {
-        record(r, candidates[i], is_curve_edge, kind);
-        std::array<std::uint32_t, 2> curve{no_slot, no_slot};
-        if(!keep(candidates[i], kind, curve))
-          r.drop_last();
-        else
-          r.set_curve(r.free_vertex.size() - 1, curve[0], curve[1]);
+        const std::size_t group = (std::min)(walks_at_once, last - i);
+        gather_halfedges_in(&candidates[i], group, around.data());
+        for(std::size_t k = 0; k < group; ++k)
+        {
+          const vertex_descriptor v = candidates[i + k];
+          record(r, v, around[k], is_curve_edge, kind);
+          std::array<std::uint32_t, 2> curve{no_slot, no_slot};
+          if(!keep(v, kind, curve))
+            r.drop_last();
+          else
+            r.set_curve(r.free_vertex.size() - 1, curve[0], curve[1]);
+        }
       }
     };
     const std::size_t n = candidates.size();
@@ -655,6 +664,16 @@ public:
       return {first, first + uniform_degree_};
     }
     return {corner_.data() + corner_start_[f], corner_.data() + corner_start_[f + 1]};
+  }
+  // A hint to the processor that corners_of(f) will be read soon.
+  void prefetch_corners_of(std::uint32_t f) const
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(uniform_degree_ != 0 ? corner_.data() + std::size_t(uniform_degree_) * f
+                                            : static_cast<const std::uint32_t*>(corner_start_.data() + f));
+#else
+    (void)f;
+#endif
   }
   Vec3 point(std::uint32_t i) const { return points_.read(i); }
   void set_point(std::uint32_t i, const Vec3& p) { points_.write(i, p); }
@@ -749,49 +768,22 @@ public:
   // each face by its old index, `no_slot` for none. Only once the face
   // records, kept by the old indices, are released (release_face_corners()).
   //
-  // The first row to list a face is that of its free corner of smallest slot
-  // (every free corner's star holds the face), so with `parallel` the slots
-  // count and number the faces they list first on all TBB threads: the same
-  // numbers as the scan of one row after the other.
-  std::vector<std::uint32_t> renumber_star_faces(bool parallel = false)
+  // One scan on one thread: a parallel version (each face numbered by its free
+  // corner of smallest slot, from prefix sums of the counts of the slots) gave
+  // the same numbers but took two to four times as long on 2 threads, from
+  // 12,977 to 828,673 vertices, for its three passes over the rows.
+  std::vector<std::uint32_t> renumber_star_faces()
   {
     CGAL_precondition(face_corners_released_);
-    const std::size_t n = r_.free_vertex.size();
     std::vector<std::uint32_t> new_number(face_count_after_release_, no_slot);
-    if(!parallel)
+    std::uint32_t next = 0;
+    for(std::uint32_t& f : r_.star.values)
     {
-      // One scan of the rows: fewer steps than the three below.
-      std::uint32_t next = 0;
-      for(std::uint32_t& f : r_.star.values)
-      {
-        std::uint32_t& number = new_number[f];
-        if(number == no_slot) number = next++;
-        f = number;
-      }
-      face_count_after_release_ = next;
-      return new_number;
+      std::uint32_t& number = new_number[f];
+      if(number == no_slot) number = next++;
+      f = number;
     }
-    // first_of_slot[slot + 1]: the faces the slot lists first; then their prefix sums.
-    std::vector<std::uint32_t> first_of_slot(n + 1, 0);
-    const auto for_each_first = [&](std::size_t slot, auto&& body) {
-      Local_corners fan_places[max_fan];
-      const Local_corners* places = star_places(slot).all(fan_places);
-      const std::uint32_t begin = r_.star_begin(slot), end = r_.star_begin(slot + 1);
-      for(std::uint32_t k = begin; k != end; ++k)
-        if(lists_first(slot, k - begin, places)) body(r_.star.values[k]);
-    };
-    for_each_index(n, parallel, [&](std::size_t slot) {
-      std::uint32_t count = 0;
-      for_each_first(slot, [&](std::uint32_t) { ++count; });
-      first_of_slot[slot + 1] = count;
-    });
-    for(std::size_t slot = 0; slot < n; ++slot) first_of_slot[slot + 1] += first_of_slot[slot];
-    for_each_index(n, parallel, [&](std::size_t slot) {
-      std::uint32_t next = first_of_slot[slot];
-      for_each_first(slot, [&](std::uint32_t f) { new_number[f] = next++; });
-    });
-    for_each_index(r_.star.values.size(), parallel, [&](std::size_t k) { r_.star.values[k] = new_number[r_.star.values[k]]; });
-    face_count_after_release_ = first_of_slot[n];
+    face_count_after_release_ = next;
     return new_number;
   }
 
@@ -911,9 +903,51 @@ private:
     uniform_degree_ = d;
     std::vector<std::uint32_t>().swap(corner_start_);
   }
-  // One walk around `v`: appends its records to `r` (see add_and_classify()).
+  // The halfedges pointing to one vertex, in the order halfedges_around_target() gives them.
+  using Halfedges_in = boost::container::small_vector<halfedge_descriptor, 16>;
+  // How many walks around vertices gather_halfedges_in() interleaves.
+  static constexpr std::size_t walks_at_once = 8;
+
+  // The halfedges pointing to each of `vertices[0 .. count - 1]` (count at most
+  // walks_at_once), into `around[k]`, in the order of halfedges_around_target().
+  // A walk around a vertex is a chain of dependent loads, each step the next
+  // halfedge of the last one, and on a large mesh most steps miss the caches:
+  // one walk at a time waits for every miss in turn. Taking one step of each of
+  // several walks in turn lets their misses overlap, and so do the loads of
+  // the faces' corners, started here (issue 6: at a million vertices, one walk
+  // at a time was most of the set-up).
+  void gather_halfedges_in(const vertex_descriptor* vertices, std::size_t count, Halfedges_in* around) const
+  {
+    std::array<halfedge_descriptor, walks_at_once> first, at;
+    std::size_t open = 0;
+    for(std::size_t k = 0; k < count; ++k)
+    {
+      around[k].clear();
+      first[k] = at[k] = halfedge(vertices[k], pmesh_);
+      ++open;
+    }
+    std::array<bool, walks_at_once> closed{};
+    while(open != 0)
+      for(std::size_t k = 0; k < count; ++k)
+      {
+        if(closed[k]) continue;
+        around[k].push_back(at[k]);
+        // record() reads the corners of this face next: their load starts now.
+        if(!is_border(at[k], pmesh_)) prefetch_corners_of(std::uint32_t(get(fim_, face(at[k], pmesh_))));
+        at[k] = opposite(next(at[k], pmesh_), pmesh_);
+        if(at[k] == first[k])
+        {
+          closed[k] = true;
+          --open;
+        }
+      }
+  }
+
+  // One walk around `v`, whose incoming halfedges are `around` (see
+  // gather_halfedges_in()): appends its records to `r` (see add_and_classify()).
   template <class IsCurveEdge>
-  void record(Free_vertex_records& r, vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind) const
+  void record(Free_vertex_records& r, vertex_descriptor v, const Halfedges_in& around, const IsCurveEdge& is_curve_edge,
+              Vertex_kind& kind) const
   {
     kind = Vertex_kind();
     const std::uint32_t self = std::uint32_t(get(vim_, v));
@@ -923,7 +957,7 @@ private:
     boost::container::small_vector<Local_corners, max_fan> places;
     std::uint32_t rotations = 0;
     bool fan = true; // so far, a fan of triangles (see Star_layout)
-    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_))
+    for(halfedge_descriptor h : around)
     {
       if(is_curve_edge(h))
       {

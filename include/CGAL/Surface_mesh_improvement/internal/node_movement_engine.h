@@ -99,6 +99,10 @@ struct No_move_observer
 // often enough to stop a long pass, rarely enough to cost nothing.
 constexpr std::size_t callback_block_size = 16384;
 
+// From how many vertices of the mesh the set-up of a call runs on the TBB
+// threads (see move_nodes()).
+constexpr std::size_t parallel_set_up_minimum = 32768;
+
 // Whether a position rule puts positions onto a surface of its own, with
 // `rule.project(v, mesh, p)` (the jet and input-surface projections of
 // projection_rule.h): the engine then puts there every position it tries at a
@@ -182,7 +186,13 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   using FT = typename GeomTraits::FT;
 
   Improvement_report report;
-  Compact cm(pmesh, vpm, vim, fim, settings.parallel);
+  // The set-up (the working copy, the reference normals, the schedule) runs on
+  // the TBB threads for a large mesh only: on a small one its parallel steps
+  // took longer than on one thread (at 12,977 vertices on 2 threads, the walks
+  // 7.4 ms against 2.6 ms). The quality cache, which scales at every size, and
+  // the passes take settings.parallel as it is. Either way gives the same result.
+  const bool parallel_set_up = settings.parallel && std::size_t(num_vertices(pmesh)) >= parallel_set_up_minimum;
+  Compact cm(pmesh, vpm, vim, fim, parallel_set_up);
   // The caller's vertices that may move: not constrained, not isolated, each once.
   std::vector<vertex_descriptor> candidates;
   {
@@ -214,7 +224,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   };
   // Room for the records at the mesh's mean number of halfedges per vertex.
   const std::size_t mesh_vertices = (std::max)(std::size_t(num_vertices(pmesh)), std::size_t(1));
-  cm.add_free_vertices(candidates, is_curve_edge, moves, settings.parallel,
+  cm.add_free_vertices(candidates, is_curve_edge, moves, parallel_set_up,
                        std::size_t(num_halfedges(pmesh)) / mesh_vertices + 1);
   std::vector<vertex_descriptor>().swap(candidates);
   const std::size_t n_free = cm.number_of_free_vertices();
@@ -232,7 +242,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           throw std::invalid_argument("Surface_mesh_improvement: face " + std::to_string(f) + " has " +
                                       std::to_string(cm.corners_of(f).size()) +
                                       " sides; only triangles and quadrilaterals have a signed quality");
-    reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, settings.parallel).normal_of_face;
+    reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, parallel_set_up).normal_of_face;
     cm.set_reference_normals(&reference);
   }
 
@@ -354,16 +364,16 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // not part of the peak memory of the call.
   const Visit_schedule schedule = make_visit_schedule(
     cm, beyond_ring, [&](const std::vector<std::uint32_t>& order) { reorder_rows(creases_of, order); },
-    settings.parallel);
+    parallel_set_up);
   if(cm.face_corners_released())
   {
     // The faces numbered in the visiting order (by the first star that lists
     // them), so that the reference normals and qualities of a tile are
     // neighbours in memory: by the mesh's face indices, each was a cache miss
     // of its own on a large mesh (issue 6).
-    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces(settings.parallel);
+    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces();
     std::vector<Vec3f> renumbered(cm.number_of_face_indices());
-    for_each_index(new_number.size(), settings.parallel, [&](std::size_t f) {
+    for_each_index(new_number.size(), parallel_set_up, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
     });
     reference.swap(renumbered);
