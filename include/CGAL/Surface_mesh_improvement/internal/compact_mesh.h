@@ -914,8 +914,8 @@ private:
   // halfedge of the last one, and on a large mesh most steps miss the caches:
   // one walk at a time waits for every miss in turn. Taking one step of each of
   // several walks in turn lets their misses overlap, and so do the loads of
-  // the faces' corners, started here (issue 6: at a million vertices, one walk
-  // at a time was most of the set-up).
+  // the faces' corners, started here (issue 6: at a million vertices, the walks
+  // one at a time were about half of the set-up).
   void gather_halfedges_in(const vertex_descriptor* vertices, std::size_t count, Halfedges_in* around) const
   {
     std::array<halfedge_descriptor, walks_at_once> first, at;
