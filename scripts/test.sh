@@ -48,12 +48,14 @@ cmake_args=(-DCMAKE_BUILD_TYPE=Release "-DSMI_BUILD_BENCHMARKS=$benchmarks")
 if [[ $sanitize -eq 1 ]]; then
   BUILD_DIR="${BUILD_DIR:-build-sanitize}"
   san_flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
-  # -O1 keeps the suite fast enough while leaving the stack traces readable;
-  # -g1 (line tables only) is all the sanitizers' reports need, and compiles the
-  # CGAL-heavy tests much faster than full debug information (-g: 1095 s for
-  # this build on the 2-core CI machine).
+  # -O0: the compiler's optimisations of the instrumented CGAL-heavy tests were
+  # most of this build (the larger unity source of the library suite: 13 min 18 s
+  # at -O1, 5 min 24 s at -O0, on the 2-core CI machine), much more than the
+  # slower tests cost. -g1 (line tables only) is all the sanitizers' reports
+  # need, and compiles much faster than full debug information (-g: 1095 s for
+  # this build at -O1).
   cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DSMI_BUILD_BENCHMARKS=$benchmarks"
-              "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+              "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O0 -g1"
               "-DCMAKE_CXX_FLAGS=$san_flags"
               "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:check_initialization_order=1}"
