@@ -542,7 +542,7 @@ public:
   std::size_t add_and_classify(vertex_descriptor v, const IsCurveEdge& is_curve_edge, Vertex_kind& kind)
   {
     Halfedges_in around;
-    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, pmesh_), pmesh_)) around.push_back(h);
+    gather_halfedges_in(&v, 1, &around);
     record(r_, v, around, is_curve_edge, kind);
     if(slot_of_index_.empty()) slot_of_index_.assign(points_.size(), no_slot);
     slot_of_index_[r_.free_index.back()] = std::uint32_t(r_.free_vertex.size() - 1);
