@@ -316,13 +316,33 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
           stars[slot].push_back(f);
           if(expected[f] == Compact::no_slot) expected[f] = next++;
         }
+      // Which star entries are the first listing of their face, by the
+      // corners (before the corners go).
+      std::vector<std::vector<char>> first(n);
+      for(std::size_t slot = 0; slot < n; ++slot)
+      {
+        typename Compact::Local_corners buffer[Compact::max_fan];
+        const typename Compact::Local_corners* places = cm.star_places(slot).all(buffer);
+        for(std::size_t j = 0; j < stars[slot].size(); ++j)
+        {
+          first[slot].push_back(cm.lists_first(slot, j, places));
+          ASSERT_EQ(bool(first[slot][j]), bool(cm.lists_first(slot, j, nullptr))) << name;
+        }
+      }
       Compact one = cm;
       one.release_face_corners();
-      EXPECT_EQ(one.renumber_star_faces(), expected) << name;
+      std::vector<std::uint32_t> numbered_before;
+      EXPECT_EQ(one.renumber_star_faces(&numbered_before), expected) << name;
       ASSERT_EQ(one.number_of_face_indices(), next) << name;
+      ASSERT_EQ(numbered_before.size(), n + 1) << name;
+      ASSERT_EQ(numbered_before[n], next) << name;
       for(std::size_t slot = 0; slot < n; ++slot)
         for(std::size_t j = 0; j < stars[slot].size(); ++j)
+        {
           ASSERT_EQ(one.star(slot)[j], expected[stars[slot][j]]) << name;
+          // The engine's test for a first listing, from the numbers alone.
+          ASSERT_EQ(one.star(slot)[j] >= numbered_before[slot], bool(first[slot][j])) << name << " slot " << slot;
+        }
     }
 
     // Apart: the vertices of `apart`, moved with their slots...

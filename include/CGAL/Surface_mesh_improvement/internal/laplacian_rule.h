@@ -21,7 +21,13 @@ struct Laplacian_rule
   template <class vertex_descriptor, class Compact>
   bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
   {
-    const std::uint32_t slot = mesh.slot_of(v);
+    return at_slot(mesh.slot_of(v), mesh, candidate);
+  }
+
+  // The same, for the free vertex of `slot` (see Has_slot_rule in the engine).
+  template <class Compact>
+  bool at_slot(std::size_t slot, const Compact& mesh, Vec3& candidate) const
+  {
     Vec3 sum;
     std::size_t count = 0;
     const auto ring = mesh.ring(slot);

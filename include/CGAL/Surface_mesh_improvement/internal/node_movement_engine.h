@@ -120,6 +120,21 @@ struct Has_projection<Rule, vertex_descriptor, Compact,
 {
 };
 
+// Whether a position rule also answers by slot, with
+// `rule.at_slot(slot, mesh, candidate)`, as it would for the free vertex of
+// `slot`: the engine, which visits slots, then spares the look-up of the slot
+// by the vertex (a read scattered over the mesh's vertex indices, on every visit).
+template <class Rule, class Compact, class = void>
+struct Has_slot_rule : std::false_type
+{
+};
+template <class Rule, class Compact>
+struct Has_slot_rule<Rule, Compact,
+                     std::void_t<decltype(std::declval<const Rule&>().at_slot(
+                       std::size_t(0), std::declval<const Compact&>(), std::declval<Vec3&>()))>> : std::true_type
+{
+};
+
 // Whether a position rule reads the corners of faces (the Mesh_access API's
 // corners() and vector_area(), or star_normal() without reference normals).
 // A rule that states `static constexpr bool reads_face_corners = false` reads
@@ -365,13 +380,17 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   const Visit_schedule schedule = make_visit_schedule(
     cm, beyond_ring, [&](const std::vector<std::uint32_t>& order) { reorder_rows(creases_of, order); },
     parallel_set_up);
+  // On that path, per slot, how many faces a row before it lists first (see
+  // renumber_star_faces()): the quality cache below then knows which faces a
+  // row lists first from their numbers alone.
+  std::vector<std::uint32_t> numbered_before;
   if(cm.face_corners_released())
   {
     // The faces numbered in the visiting order (by the first star that lists
     // them), so that the reference normals and qualities of a tile are
     // neighbours in memory: by the mesh's face indices, each was a cache miss
     // of its own on a large mesh (issue 6).
-    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces();
+    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before);
     std::vector<Vec3f> renumbered(cm.number_of_face_indices());
     for_each_index(new_number.size(), parallel_set_up, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
@@ -394,8 +413,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       const typename Compact::Local_corners* places =
         cm.has_star_places(slot) ? cm.star_places(slot).all(fan_places) : nullptr;
       for(std::size_t j = 0; j < star.size(); ++j)
-        if(cm.lists_first(slot, j, places)) quality[star[j]] = cm.star_face_quality(slot, j, reference[star[j]]);
+        if(numbered_before.empty() ? cm.lists_first(slot, j, places) : star[j] >= numbered_before[slot])
+          quality[star[j]] = cm.star_face_quality(slot, j, reference[star[j]]);
     });
+  std::vector<std::uint32_t>().swap(numbered_before);
   auto mean_star_quality = [&]() {
     double sum = 0;
     std::size_t count = 0;
@@ -509,8 +530,15 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       if(!(sq > 0)) return 0;
       decision.candidate = decision.old_position + chord * (dot((a + b) * 0.5 - decision.old_position, chord) / sq);
     }
-    else if(!rule(v, cm, decision.candidate))
-      return 0;
+    else
+    {
+      bool has_candidate;
+      if constexpr(Has_slot_rule<PositionRule, Compact>::value)
+        has_candidate = rule.at_slot(slot, cm, decision.candidate);
+      else
+        has_candidate = rule(v, cm, decision.candidate);
+      if(!has_candidate) return 0;
+    }
     if(!is_finite(decision.candidate) || decision.candidate == decision.old_position) return 0;
 
     const Index_span star = cm.star(slot);

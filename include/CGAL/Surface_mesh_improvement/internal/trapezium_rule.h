@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -39,66 +40,76 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
 {
   // Fixed-size scratch on the stack: no allocation, no initialisation; larger
   // rings (rare: valence above 32) take the same steps on the heap.
+  // Per neighbour: its position, its unit direction from p0, its candidate and
+  // the cosines of its two widest partners.
   constexpr std::size_t stack_size = 32;
+  constexpr std::size_t per_neighbour = 11;
   const std::size_t k = neighbours.size();
-  double stack_scratch[5 * stack_size];
+  double stack_scratch[per_neighbour * stack_size];
+  std::uint32_t stack_partner[2 * stack_size];
   std::vector<double> heap_scratch;
+  std::vector<std::uint32_t> heap_partner;
   double* scratch = stack_scratch;
+  std::uint32_t* best = stack_partner;
   if(k > stack_size)
   {
-    heap_scratch.resize(5 * k);
+    heap_scratch.resize(per_neighbour * k);
+    heap_partner.resize(2 * k);
     scratch = heap_scratch.data();
+    best = heap_partner.data();
   }
-  double *dx = scratch, *dy = scratch + k, *dz = scratch + 2 * k, *best_cosine = scratch + 3 * k,
-         *second_cosine = scratch + 4 * k;
-  std::size_t stack_best[2 * stack_size];
-  std::vector<std::size_t> heap_best;
-  std::size_t* best = stack_best;
-  if(k > stack_size)
-  {
-    heap_best.resize(2 * k);
-    best = heap_best.data();
-  }
-  std::size_t* second = best + k; // the second widest partner, with `partners` = 2
+  double *px = scratch, *py = px + k, *pz = py + k, *dx = pz + k, *dy = dx + k, *dz = dy + k, *cx = dz + k,
+         *cy = cx + k, *cz = cy + k, *best_cosine = cz + k, *second_cosine = best_cosine + k;
+  std::uint32_t* second = best + k; // the second widest partner, with `partners` = 2
+  const std::uint32_t none = std::uint32_t(k);
   // Unit directions from p0, once: the widest angle is the smallest cosine.
-  // An unusable neighbour (at p0) gets the null direction and no partner.
+  // An unusable neighbour (at p0) gets a NaN direction: every comparison of a
+  // cosine with it is false, so it has no partner and is nobody's, without a
+  // test in the loops below (two opposite directions can give a cosine a
+  // rounding below -1, so no finite sentinel would do).
   for(std::size_t i = 0; i < k; ++i)
   {
-    const Vec3 d = neighbours[i] - p0;
+    const Vec3 q = neighbours[i];
+    px[i] = q.x;
+    py[i] = q.y;
+    pz[i] = q.z;
+    const Vec3 d = q - p0;
     const double l = length(d);
-    const double inverse = l > 0 ? 1.0 / l : 0.;
+    const double inverse = l > 0 ? 1.0 / l : std::numeric_limits<double>::quiet_NaN();
     dx[i] = d.x * inverse;
     dy[i] = d.y * inverse;
     dz[i] = d.z * inverse;
-    best_cosine[i] = second_cosine[i] = l > 0 ? 2. : -HUGE_VAL;
-    best[i] = second[i] = k;
+    best_cosine[i] = second_cosine[i] = 2.;
+    best[i] = second[i] = none;
   }
   // Widest partner of each neighbour. The cosine is symmetric, so each pair is
   // measured once; both partners see their candidates in increasing index order,
-  // so ties go to the first, as a row-by-row search would.
+  // so ties go to the first, as a row-by-row search would. The updates are
+  // selects rather than branches: which cosine wins is as good as random, and
+  // mispredicted branches were a large part of the rule's time.
   for(std::size_t i = 0; i < k; ++i)
   {
-    // -HUGE_VAL marks an unusable neighbour: no cosine reaches it, while two
-    // opposite directions can give a cosine a rounding below -1.
-    if(best_cosine[i] == -HUGE_VAL) continue;
+    const double xi = dx[i], yi = dy[i], zi = dz[i];
+    if(partners == 1)
+    {
+      double widest = best_cosine[i];
+      std::uint32_t partner = best[i];
+      for(std::size_t j = i + 1; j < k; ++j)
+      {
+        const double cosine = xi * dx[j] + yi * dy[j] + zi * dz[j];
+        const bool for_i = cosine < widest, for_j = cosine < best_cosine[j];
+        widest = for_i ? cosine : widest;
+        partner = for_i ? std::uint32_t(j) : partner;
+        best_cosine[j] = for_j ? cosine : best_cosine[j];
+        best[j] = for_j ? std::uint32_t(i) : best[j];
+      }
+      best_cosine[i] = widest;
+      best[i] = partner;
+      continue;
+    }
     for(std::size_t j = i + 1; j < k; ++j)
     {
-      if(best_cosine[j] == -HUGE_VAL) continue;
-      const double cosine = dx[i] * dx[j] + dy[i] * dy[j] + dz[i] * dz[j];
-      if(partners == 1)
-      {
-        if(cosine < best_cosine[i])
-        {
-          best_cosine[i] = cosine;
-          best[i] = j;
-        }
-        if(cosine < best_cosine[j])
-        {
-          best_cosine[j] = cosine;
-          best[j] = i;
-        }
-        continue;
-      }
+      const double cosine = xi * dx[j] + yi * dy[j] + zi * dz[j];
       // The two widest, ties to the first seen.
       const auto offer = [&](std::size_t to, std::size_t other) {
         if(cosine < best_cosine[to])
@@ -106,12 +117,12 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
           second_cosine[to] = best_cosine[to];
           second[to] = best[to];
           best_cosine[to] = cosine;
-          best[to] = other;
+          best[to] = std::uint32_t(other);
         }
         else if(cosine < second_cosine[to])
         {
           second_cosine[to] = cosine;
-          second[to] = other;
+          second[to] = std::uint32_t(other);
         }
       };
       offer(i, j);
@@ -120,22 +131,45 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
   }
   Vec3 sum;
   std::size_t count = 0;
-  const auto add_candidate = [&](std::size_t i, std::size_t j) {
-    if(j == k) return;
-    const Vec3 a = neighbours[i];
-    const Vec3 b = neighbours[j];
+  // p0 + u (u . (m - p0)) with u the unit chord p_j p_i and m its midpoint,
+  // written without the square root; false when p_i and p_j coincide.
+  const auto candidate = [&](std::size_t i, std::size_t j, Vec3& c) {
+    const Vec3 a(px[i], py[i], pz[i]), b(px[j], py[j], pz[j]);
     const Vec3 chord = a - b;
     const double chord_sq = squared_length(chord);
-    if(!(chord_sq > 0)) return; // p_i and p_j coincide: no direction
+    if(!(chord_sq > 0)) return false;
     const Vec3 midpoint = (a + b) * 0.5;
-    // p0 + u (u . (m - p0)) with u the unit chord, written without the square root.
-    sum += p0 + chord * (dot(midpoint - p0, chord) / chord_sq);
-    ++count;
+    c = p0 + chord * (dot(midpoint - p0, chord) / chord_sq);
+    return true;
   };
   for(std::size_t i = 0; i < k; ++i)
   {
-    add_candidate(i, best[i]);
-    if(partners == 2) add_candidate(i, second[i]);
+    const std::uint32_t j = best[i];
+    if(j == none) continue;
+    Vec3 c;
+    if(j < i && best[j] == i && partners == 1)
+    {
+      // Mutual partners (the opposite corners of a regular ring) share their
+      // candidate: the chord is negated exactly, and so is the step along it,
+      // so it is the same to the bit, and only its sum is taken again.
+      if(cx[j] != cx[j]) continue; // NaN: the pair had no chord
+      c = Vec3(cx[j], cy[j], cz[j]);
+    }
+    else if(!candidate(i, j, c))
+    {
+      cx[i] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    cx[i] = c.x;
+    cy[i] = c.y;
+    cz[i] = c.z;
+    sum += c;
+    ++count;
+    if(partners == 2 && second[i] != none && candidate(i, second[i], c))
+    {
+      sum += c;
+      ++count;
+    }
   }
   if(count == 0) return false;
   result = sum * (1.0 / double(count));
@@ -162,6 +196,13 @@ struct Trapezium_rule
   template <class vertex_descriptor, class Compact>
   bool operator()(vertex_descriptor v, const Compact& mesh, Vec3& candidate) const
   {
+    return at_slot(mesh.slot_of(v), mesh, candidate);
+  }
+
+  // The same, for the free vertex of `slot` (see Has_slot_rule in the engine).
+  template <class Compact>
+  bool at_slot(std::size_t slot, const Compact& mesh, Vec3& candidate) const
+  {
     // The ring's positions are read in place, without a copy.
     struct Ring_points
     {
@@ -170,8 +211,7 @@ struct Trapezium_rule
       std::size_t size() const { return ring.size(); }
       Vec3 operator[](std::size_t i) const { return mesh.point(ring[i]); }
     };
-    const std::size_t slot = mesh.slot_of(v);
-    const Vec3 p0 = mesh.position(v);
+    const Vec3 p0 = mesh.point(mesh.free_index(slot));
     if(!trapezium_position(p0, Ring_points{mesh, mesh.ring(slot)}, candidate, widest_partners)) return false;
     if(centroid_blend > 0)
     {
