@@ -20,6 +20,7 @@
 #endif
 
 #include <algorithm>
+#include <new>
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -701,6 +702,30 @@ public:
     else if(r_.star_begin(slot + 1) > r_.star_begin(slot)) // (a star of no face may come before star_corner_first)
       places.stored = r_.star_corner.data() + (r_.star_begin(slot) - r_.star_corner_first);
     return places;
+  }
+  // Room on the stack for the positions of a usual patch, its ring of at most
+  // `capacity` vertices, so that a loop over the slots reads each position once.
+  struct Patch_room
+  {
+    static constexpr std::size_t capacity = 32;
+    alignas(Vec3) unsigned char bytes[sizeof(Vec3) * (capacity + 1)]; // uninitialised
+  };
+  // The positions of the patch of `slot` (place by place, see patch_point()),
+  // read into `room`; null when its ring does not fit.
+  Vec3* read_patch(std::size_t slot, Patch_room& room) const
+  {
+    const Index_span ring = this->ring(slot);
+    if(ring.size() > Patch_room::capacity) return nullptr;
+    Vec3* patch = new(room.bytes) Vec3(point(r_.free_index[slot]));
+    for(std::size_t k = 0; k < ring.size(); ++k) new(patch + k + 1) Vec3(point(ring[k]));
+    return patch;
+  }
+  // Signed quality along `n` of the face with corners at places `c` of a
+  // patch whose positions are `patch` (see patch_point()).
+  static double patch_face_quality(const Vec3* patch, const Local_corners& c, const Vec3& n)
+  {
+    return c[3] == no_local_corner ? triangle_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], n)
+                                   : quad_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], patch[c[3]], n);
   }
   // Signed quality along `n` of the `j`-th star face of `slot`, at the current positions.
   double star_face_quality(std::size_t slot, std::size_t j, const Vec3& n) const

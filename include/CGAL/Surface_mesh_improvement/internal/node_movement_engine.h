@@ -174,7 +174,9 @@ struct Reads_face_corners<Rule, std::void_t<decltype(Rule::reads_face_corners)>>
 //
 // A position rule is a callable, safe to call concurrently,
 //   bool rule(vertex_descriptor v, const Compact_mesh<...>& mesh, Vec3& candidate)
-// returning false when it has no candidate for `v`. Its answer may depend on the
+// returning false when it has no candidate for `v` (a rule that also offers
+// `rule.at_slot(slot, mesh, candidate)` is called that way, see Has_slot_rule).
+// Its answer may depend on the
 // working positions of `v` and of its ring only (and on data fixed for the call):
 // the engine relies on that to skip a vertex whose last visit moved nothing and
 // whose ring has not moved since, as the visit would decide the same again.
@@ -412,9 +414,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       typename Compact::Local_corners fan_places[Compact::max_fan];
       const typename Compact::Local_corners* places =
         cm.has_star_places(slot) ? cm.star_places(slot).all(fan_places) : nullptr;
+      // The usual patch is read once, as a visit reads it: measuring face by
+      // face through patch_point() took about half as long again (issue 6).
+      typename Compact::Patch_room patch_room;
+      const Vec3* patch = places ? cm.read_patch(slot, patch_room) : nullptr;
       for(std::size_t j = 0; j < star.size(); ++j)
         if(numbered_before.empty() ? cm.lists_first(slot, j, places) : star[j] >= numbered_before[slot])
-          quality[star[j]] = cm.star_face_quality(slot, j, reference[star[j]]);
+          quality[star[j]] = patch ? Compact::patch_face_quality(patch, places[j], reference[star[j]])
+                                   : cm.star_face_quality(slot, j, reference[star[j]]);
     });
   std::vector<std::uint32_t>().swap(numbered_before);
   auto mean_star_quality = [&]() {
@@ -482,12 +489,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       const std::uint32_t f = star[j];
       double q;
       if(patch)
-      {
-        const typename Compact::Local_corners& c = places[j];
-        q = c[3] == Compact::no_local_corner
-              ? triangle_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], reference[f])
-              : quad_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], patch[c[3]], reference[f]);
-      }
+        q = Compact::patch_face_quality(patch, places[j], reference[f]);
       else
         q = cm.star_face_quality(slot, j, reference[f]);
       after[j] = q;
@@ -550,19 +552,13 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     }
     // Scratch on the stack for the usual patch (ring and star of at most 32):
     // the positions of the patch, read once, and the star's new qualities.
-    constexpr std::size_t stack_patch = 32;
-    using Quality_scratch = boost::container::small_vector<double, stack_patch>;
-    const Index_span ring = cm.ring(slot);
-    alignas(Vec3) unsigned char patch_on_stack[sizeof(Vec3) * (stack_patch + 1)]; // uninitialised
+    using Quality_scratch = boost::container::small_vector<double, Compact::Patch_room::capacity>;
     Quality_scratch after_buffer;
     after_buffer.resize(star.size(), boost::container::default_init); // uninitialised, on the stack up to 32
     double* after = after_buffer.data();
-    Vec3* patch = nullptr;
-    if(settings.use_safety_constraints && ring.size() <= stack_patch && cm.has_star_places(slot))
-    {
-      patch = new(patch_on_stack) Vec3(decision.old_position);
-      for(std::size_t k = 0; k < ring.size(); ++k) new(patch + k + 1) Vec3(cm.point(ring[k]));
-    }
+    typename Compact::Patch_room patch_room;
+    Vec3* patch =
+      settings.use_safety_constraints && cm.has_star_places(slot) ? cm.read_patch(slot, patch_room) : nullptr;
     // The star faces' corners as places in the patch, read (or, for a fan, worked out) once per visit.
     typename Compact::Local_corners fan_places[Compact::max_fan];
     const typename Compact::Local_corners* places = patch ? cm.star_places(slot).all(fan_places) : nullptr;
