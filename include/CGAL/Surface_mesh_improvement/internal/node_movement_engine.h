@@ -437,7 +437,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   };
   if(settings.use_safety_constraints) report.mean_star_quality.push_back(mean_star_quality());
 
-  std::vector<char> moved_ever(n_free, 0);
+  // Which vertices to write back (none when the points are worked on in place).
+  std::vector<char> moved_ever(Compact::works_in_place ? 0 : n_free, 0);
 
   // Settled vertices. A visit reads only the vertex's patch (its position, its
   // ring's, and the cached qualities of its star, which follow from them), so a
@@ -648,7 +649,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     }
     if(decision.accepted)
     {
-      moved_ever[slot] = 1;
+      if(!Compact::works_in_place) moved_ever[slot] = 1;
       if(settings.use_safety_constraints)
         for(std::size_t k = 0; k < star.size(); ++k) quality[star[k]] = after[k];
     }
@@ -701,7 +702,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   };
 
   // Writes the moved vertices back through the point map; the others keep their exact points.
+  // Points worked on in place already are the mesh's (see Working_points).
   auto write_back = [&]() {
+    if(Compact::works_in_place) return;
     for(std::size_t slot = 0; slot < n_free; ++slot)
       if(moved_ever[slot])
       {
