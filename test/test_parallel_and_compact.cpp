@@ -331,8 +331,13 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
       }
       Compact one = cm;
       one.release_face_corners();
-      std::vector<std::uint32_t> numbered_before;
-      EXPECT_EQ(one.renumber_star_faces(&numbered_before), expected) << name;
+      Compact by_blocks = one;
+      std::vector<std::uint32_t> numbered_before, every_third;
+      EXPECT_EQ(one.renumber_star_faces(&numbered_before, 1), expected) << name;
+      EXPECT_EQ(by_blocks.renumber_star_faces(&every_third, 3), expected) << name;
+      ASSERT_EQ(every_third.size(), (n + 2) / 3 + 1) << name;
+      for(std::size_t b = 0; b + 1 < every_third.size(); ++b) ASSERT_EQ(every_third[b], numbered_before[3 * b]) << name;
+      ASSERT_EQ(every_third.back(), next) << name;
       ASSERT_EQ(one.number_of_face_indices(), next) << name;
       ASSERT_EQ(numbered_before.size(), n + 1) << name;
       ASSERT_EQ(numbered_before[n], next) << name;

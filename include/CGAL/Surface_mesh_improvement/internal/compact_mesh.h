@@ -795,26 +795,29 @@ public:
   //
   //
   // The faces a row lists first then have consecutive numbers, from the count
-  // of those numbered before it: with `numbered_before` given, it receives that
-  // count for every slot (and the total after the last), so that the j-th star
-  // face of `slot` is listed first there exactly when its number is at least
-  // (*numbered_before)[slot] (see lists_first(), which finds the same without
-  // them, at the price of a look-up per corner).
+  // of those numbered before it: the j-th star face of `slot` is listed first
+  // there exactly when its number is at least that count (see lists_first(),
+  // which finds the same from the corners, at the price of a look-up per
+  // corner). With `numbered_before` given, it receives that count for every
+  // `block`-th slot (and the total after the last): a loop over a block of
+  // slots can then carry the count along, row after row, and the per-slot
+  // counts would be an array as long as the free vertices (issue 6: memory).
   //
   // One scan on one thread: a parallel version (each face numbered by its free
   // corner of smallest slot, from prefix sums of the counts of the slots) gave
   // the same numbers but took two to four times as long on 2 threads, from
   // 12,977 to 828,673 vertices, for its three passes over the rows.
-  std::vector<std::uint32_t> renumber_star_faces(std::vector<std::uint32_t>* numbered_before = nullptr)
+  std::vector<std::uint32_t> renumber_star_faces(std::vector<std::uint32_t>* numbered_before = nullptr,
+                                                 std::size_t block = 1)
   {
-    CGAL_precondition(face_corners_released_);
+    CGAL_precondition(face_corners_released_ && block > 0);
     std::vector<std::uint32_t> new_number(face_count_after_release_, no_slot);
     const std::size_t n = number_of_free_vertices();
-    if(numbered_before) numbered_before->assign(n + 1, 0);
+    if(numbered_before) numbered_before->assign((n + block - 1) / block + 1, 0);
     std::uint32_t next = 0;
     for(std::size_t slot = 0; slot < n; ++slot)
     {
-      if(numbered_before) (*numbered_before)[slot] = next;
+      if(numbered_before && slot % block == 0) (*numbered_before)[slot / block] = next;
       std::uint32_t* const row = r_.star.values.data() + r_.star_begin(slot);
       for(std::uint32_t* f = row, *end = r_.star.values.data() + r_.star_begin(slot + 1); f != end; ++f)
       {
@@ -823,7 +826,7 @@ public:
         *f = number;
       }
     }
-    if(numbered_before) (*numbered_before)[n] = next;
+    if(numbered_before) numbered_before->back() = next;
     face_count_after_release_ = next;
     return new_number;
   }

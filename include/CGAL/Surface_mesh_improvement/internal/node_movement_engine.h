@@ -382,9 +382,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   const Visit_schedule schedule = make_visit_schedule(
     cm, beyond_ring, [&](const std::vector<std::uint32_t>& order) { reorder_rows(creases_of, order); },
     parallel_set_up);
-  // On that path, per slot, how many faces a row before it lists first (see
-  // renumber_star_faces()): the quality cache below then knows which faces a
-  // row lists first from their numbers alone.
+  // On that path, every quality_block-th slot, how many faces the rows before
+  // it list first (see renumber_star_faces()): the quality cache below then
+  // knows which faces a row lists first from their numbers alone.
+  constexpr std::size_t quality_block = 4096;
   std::vector<std::uint32_t> numbered_before;
   if(cm.face_corners_released())
   {
@@ -392,7 +393,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     // them), so that the reference normals and qualities of a tile are
     // neighbours in memory: by the mesh's face indices, each was a cache miss
     // of its own on a large mesh (issue 6).
-    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before);
+    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before, quality_block);
     std::vector<Vec3f> renumbered(cm.number_of_face_indices());
     for_each_index(new_number.size(), parallel_set_up, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
@@ -409,19 +410,32 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // and no two threads write one face.
   std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, std::nan(""));
   if(settings.use_safety_constraints)
-    for_each_index(n_free, settings.parallel, [&](std::size_t slot) {
-      const Index_span star = cm.star(slot);
-      typename Compact::Local_corners fan_places[Compact::max_fan];
-      const typename Compact::Local_corners* places =
-        cm.has_star_places(slot) ? cm.star_places(slot).all(fan_places) : nullptr;
-      // The usual patch is read once, as a visit reads it: measuring face by
-      // face through patch_point() took about half as long again (issue 6).
-      typename Compact::Patch_room patch_room;
-      const Vec3* patch = places ? cm.read_patch(slot, patch_room) : nullptr;
-      for(std::size_t j = 0; j < star.size(); ++j)
-        if(numbered_before.empty() ? cm.lists_first(slot, j, places) : star[j] >= numbered_before[slot])
+    for_each_index((n_free + quality_block - 1) / quality_block, settings.parallel, 1, [&](std::size_t block) {
+      // With the faces renumbered: how many faces the rows before this one list first.
+      std::uint32_t listed_before = numbered_before.empty() ? 0 : numbered_before[block];
+      for(std::size_t slot = block * quality_block; slot < (std::min)(n_free, (block + 1) * quality_block); ++slot)
+      {
+        const Index_span star = cm.star(slot);
+        typename Compact::Local_corners fan_places[Compact::max_fan];
+        const typename Compact::Local_corners* places =
+          cm.has_star_places(slot) ? cm.star_places(slot).all(fan_places) : nullptr;
+        // The usual patch is read once, as a visit reads it: measuring face by
+        // face through patch_point() took about half as long again (issue 6).
+        typename Compact::Patch_room patch_room;
+        const Vec3* patch = places ? cm.read_patch(slot, patch_room) : nullptr;
+        std::uint32_t listed_here = 0;
+        for(std::size_t j = 0; j < star.size(); ++j)
+        {
+          // The faces a row lists first have the next numbers, in the row's order.
+          const bool first =
+            numbered_before.empty() ? cm.lists_first(slot, j, places) : star[j] == listed_before + listed_here;
+          if(!first) continue;
+          ++listed_here;
           quality[star[j]] = patch ? Compact::patch_face_quality(patch, places[j], reference[star[j]])
                                    : cm.star_face_quality(slot, j, reference[star[j]]);
+        }
+        listed_before += listed_here;
+      }
     });
   std::vector<std::uint32_t>().swap(numbered_before);
   auto mean_star_quality = [&]() {
