@@ -20,11 +20,11 @@
 #endif
 
 #include <algorithm>
-#include <new>
 #include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <numeric>
 #include <type_traits>
 #include <vector>
@@ -792,7 +792,6 @@ public:
   // mesh's face indices (issue 6: cache misses). Returns the new number of
   // each face by its old index, `no_slot` for none. Only once the face
   // records, kept by the old indices, are released (release_face_corners()).
-  //
   //
   // The faces a row lists first then have consecutive numbers, from the count
   // of those numbered before it: the j-th star face of `slot` is listed first

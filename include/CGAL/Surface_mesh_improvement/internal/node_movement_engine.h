@@ -176,10 +176,10 @@ struct Reads_face_corners<Rule, std::void_t<decltype(Rule::reads_face_corners)>>
 //   bool rule(vertex_descriptor v, const Compact_mesh<...>& mesh, Vec3& candidate)
 // returning false when it has no candidate for `v` (a rule that also offers
 // `rule.at_slot(slot, mesh, candidate)` is called that way, see Has_slot_rule).
-// Its answer may depend on the
-// working positions of `v` and of its ring only (and on data fixed for the call):
-// the engine relies on that to skip a vertex whose last visit moved nothing and
-// whose ring has not moved since, as the visit would decide the same again.
+// Its answer may depend on the working positions of `v` and of its ring only
+// (and on data fixed for the call): the engine relies on that to skip a vertex
+// whose last visit moved nothing and whose ring has not moved since, as the
+// visit would decide the same again.
 //
 // With the quality check on, a candidate is kept only when the minimum signed
 // quality of the faces around the vertex strictly rises and no face of the star

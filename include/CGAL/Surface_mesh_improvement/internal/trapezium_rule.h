@@ -85,8 +85,8 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
   // Widest partner of each neighbour. The cosine is symmetric, so each pair is
   // measured once; both partners see their candidates in increasing index order,
   // so ties go to the first, as a row-by-row search would. The updates are
-  // selects rather than branches: which cosine wins is as good as random, and
-  // mispredicted branches were a large part of the rule's time.
+  // selects rather than branches: which cosine wins is as good as random, so
+  // a branch on it would often be mispredicted.
   for(std::size_t i = 0; i < k; ++i)
   {
     const double xi = dx[i], yi = dy[i], zi = dz[i];
@@ -152,7 +152,8 @@ bool trapezium_position(const Vec3& p0, const PointRange& neighbours, Vec3& resu
       // Mutual partners (the opposite corners of a regular ring) share their
       // candidate: the chord is negated exactly, and so is the step along it,
       // so it is the same to the bit, and only its sum is taken again.
-      if(cx[j] != cx[j]) continue; // NaN: the pair had no chord
+      // NaN: the pair had no chord (or its candidate is NaN, and so is the sum already).
+      if(std::isnan(cx[j])) continue;
       c = Vec3(cx[j], cy[j], cz[j]);
     }
     else if(!candidate(i, j, c))
