@@ -359,6 +359,43 @@ TEST(QualityVariants, TwoWidestPartnersAverageBothPartnersCandidates)
   }
 }
 
+// Two cases of the rule that random rings do not reach: on a regular hexagon
+// every neighbour's widest partner is the opposite corner, both ways (the
+// pair's candidate is taken once and counted twice), and each p_0i is p0
+// projected onto the line through the centre across the chord, so that their
+// mean is p0 / 2; a neighbour at p0 has no partner and is nobody's, so the
+// position is, to the bit, that of the ring without it.
+TEST(QualityVariants, TrapeziumPositionOfAHexagonAndOfANeighbourAtTheVertex)
+{
+  using SMI::internal::Vec3;
+  const Vec3 p0(0.2, -0.1, 0.);
+  std::vector<Vec3> hexagon;
+  for(int i = 0; i < 6; ++i) hexagon.push_back(Vec3(std::cos(M_PI * i / 3), std::sin(M_PI * i / 3), 0.));
+  Vec3 position;
+  ASSERT_TRUE(SMI::internal::trapezium_position(p0, hexagon, position));
+  EXPECT_LT(SMI::internal::length(position - p0 * 0.5), 1e-12);
+
+  CGAL::Random random(20261216);
+  for(int trial = 0; trial < 50; ++trial)
+  {
+    std::vector<Vec3> ring;
+    const std::size_t k = 3 + std::size_t(random.get_int(0, 8));
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const double t = 2 * M_PI * (double(i) + random.get_double(-0.3, 0.3)) / double(k);
+      ring.push_back(Vec3(std::cos(t), std::sin(t), random.get_double(-0.2, 0.2)));
+    }
+    std::vector<Vec3> with_p0 = ring;
+    with_p0.insert(with_p0.begin() + std::ptrdiff_t(random.get_int(0, int(k) + 1)), p0);
+    Vec3 without, with;
+    ASSERT_TRUE(SMI::internal::trapezium_position(p0, ring, without));
+    ASSERT_TRUE(SMI::internal::trapezium_position(p0, with_p0, with));
+    EXPECT_TRUE(with.x == without.x && with.y == without.y && with.z == without.z) << "trial " << trial;
+  }
+  // Every neighbour at p0: no direction, no position.
+  EXPECT_FALSE(SMI::internal::trapezium_position(p0, std::vector<Vec3>(4, p0), position));
+}
+
 // On the contour plane the widest partner of a vertex is often its neighbour
 // along the same line: the second partner pulls across the row of thin faces.
 TEST(QualityVariants, TwoWidestPartnersGainMoreOnAContourPlane)
