@@ -341,13 +341,24 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
       ASSERT_EQ(one.number_of_face_indices(), next) << name;
       ASSERT_EQ(numbered_before.size(), n + 1) << name;
       ASSERT_EQ(numbered_before[n], next) << name;
+      // A first listing from the numbers alone: at least the count of faces
+      // numbered before the row; and, as the engine's quality cache finds it,
+      // the next number in the row, the count carried along from a block start.
+      std::uint32_t listed_before = 0;
       for(std::size_t slot = 0; slot < n; ++slot)
+      {
+        if(slot % 3 == 0) listed_before = every_third[slot / 3];
+        std::uint32_t listed_here = 0;
         for(std::size_t j = 0; j < stars[slot].size(); ++j)
         {
           ASSERT_EQ(one.star(slot)[j], expected[stars[slot][j]]) << name;
-          // The engine's test for a first listing, from the numbers alone.
           ASSERT_EQ(one.star(slot)[j] >= numbered_before[slot], bool(first[slot][j])) << name << " slot " << slot;
+          const bool next_number = one.star(slot)[j] == listed_before + listed_here;
+          ASSERT_EQ(next_number, bool(first[slot][j])) << name << " slot " << slot;
+          listed_here += next_number;
         }
+        listed_before += listed_here;
+      }
     }
 
     // Apart: the vertices of `apart`, moved with their slots...

@@ -720,21 +720,24 @@ public:
     for(std::size_t k = 0; k < ring.size(); ++k) new(patch + k + 1) Vec3(point(ring[k]));
     return patch;
   }
-  // Signed quality along `n` of the face with corners at places `c` of a
-  // patch whose positions are `patch` (see patch_point()).
+  // Signed quality along `n` of the face with corners at places `c`, the
+  // position of place p being point_of(p).
+  template <class PointOfPlace>
+  static double quality_at_places(const Local_corners& c, const Vec3& n, const PointOfPlace& point_of)
+  {
+    if(c[3] == no_local_corner) return triangle_signed_quality(point_of(c[0]), point_of(c[1]), point_of(c[2]), n);
+    return quad_signed_quality(point_of(c[0]), point_of(c[1]), point_of(c[2]), point_of(c[3]), n);
+  }
+  // The same, for a patch whose positions are `patch` (see read_patch()).
   static double patch_face_quality(const Vec3* patch, const Local_corners& c, const Vec3& n)
   {
-    return c[3] == no_local_corner ? triangle_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], n)
-                                   : quad_signed_quality(patch[c[0]], patch[c[1]], patch[c[2]], patch[c[3]], n);
+    return quality_at_places(c, n, [patch](std::uint8_t place) -> const Vec3& { return patch[place]; });
   }
   // Signed quality along `n` of the `j`-th star face of `slot`, at the current positions.
   double star_face_quality(std::size_t slot, std::size_t j, const Vec3& n) const
   {
     if(!has_star_places(slot)) return signed_quality_of(r_.star.values[r_.star_begin(slot) + j], n);
-    const Local_corners lc = star_places(slot)[j];
-    const Vec3 &a = patch_point(slot, lc[0]), &b = patch_point(slot, lc[1]), &c = patch_point(slot, lc[2]);
-    if(lc[3] == no_local_corner) return triangle_signed_quality(a, b, c, n);
-    return quad_signed_quality(a, b, c, patch_point(slot, lc[3]), n);
+    return quality_at_places(star_places(slot)[j], n, [&](std::uint8_t place) { return patch_point(slot, place); });
   }
 
   // The reference normals of the quality check (unit, by face index), once the
