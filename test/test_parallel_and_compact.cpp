@@ -4,6 +4,7 @@
 
 #include <CGAL/Surface_mesh_improvement/generators.h>
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/Surface_mesh_improvement/internal/large_array.h>
 #include <CGAL/Surface_mesh_improvement/internal/mesh_access.h>
 #include <CGAL/Surface_mesh_improvement/internal/node_movement_engine.h>
 #include <CGAL/Surface_mesh_improvement/internal/reference_normals.h>
@@ -18,7 +19,11 @@
 
 #include <boost/property_map/property_map.hpp>
 #include <CGAL/boost/graph/copy_face_graph.h>
+#include <atomic>
+#include <fstream>
+#include <list>
 #include <map>
+#include <sstream>
 
 namespace SMI = CGAL::Surface_mesh_improvement;
 namespace params = CGAL::parameters;
@@ -83,7 +88,7 @@ TEST(CompactEngine, SameResultAsAPlainWalkOverTheFaceGraph)
   for(auto v : vertices(plain))
     if(!plain.is_border(v)) cm.add_free_vertex(v);
   std::vector<std::vector<std::uint32_t>> nothing_apart;
-  const auto schedule = SMI::internal::make_visit_schedule(cm, nothing_apart, [](const std::vector<std::uint32_t>&) {});
+  const auto schedule = SMI::internal::make_visit_schedule(cm, nothing_apart, [](const auto&) {});
   EXPECT_GT(schedule.classes, 1u);
   std::vector<vertex_descriptor> order;
   for(std::size_t t = 0; t < schedule.number_of_tiles(); ++t)
@@ -216,7 +221,7 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
     std::vector<std::uint32_t> order;
     constexpr std::size_t tile_size = 64; // many tiles and rounds on a small mesh
     const auto schedule = SMI::internal::make_visit_schedule(
-      cm, apart, [&](const std::vector<std::uint32_t>& o) { order = o; }, false, tile_size);
+      cm, apart, [&](const auto& o) { order.assign(o.begin(), o.end()); }, false, tile_size);
     ASSERT_EQ(order.size(), n) << name;
     ASSERT_EQ(cm.number_of_free_vertices(), n) << name;
 #ifdef CGAL_LINKED_WITH_TBB
@@ -227,7 +232,7 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
       other.add_free_vertices(candidates, is_curve_edge, keep, false, 7);
       std::vector<std::uint32_t> other_order;
       const auto in_parallel = SMI::internal::make_visit_schedule(
-        other, apart_in_parallel, [&](const std::vector<std::uint32_t>& o) { other_order = o; }, true, tile_size);
+        other, apart_in_parallel, [&](const auto& o) { other_order.assign(o.begin(), o.end()); }, true, tile_size);
       EXPECT_EQ(apart_in_parallel, apart) << name;
       EXPECT_EQ(other_order, order) << name;
       EXPECT_EQ(in_parallel.tile_start, schedule.tile_start) << name;
@@ -307,7 +312,7 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
     // path, once the face corners are given back).
     ASSERT_TRUE(cm.every_star_has_places()) << name;
     {
-      std::vector<std::uint32_t> expected(cm.number_of_face_indices(), Compact::no_slot);
+      SMI::internal::Large_array<std::uint32_t> expected(cm.number_of_face_indices(), Compact::no_slot);
       std::uint32_t next = 0;
       std::vector<std::vector<std::uint32_t>> stars(n);
       for(std::size_t slot = 0; slot < n; ++slot)
@@ -332,7 +337,7 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
       Compact one = cm;
       one.release_face_corners();
       Compact by_blocks = one;
-      std::vector<std::uint32_t> numbered_before, every_third;
+      SMI::internal::Large_array<std::uint32_t> numbered_before, every_third;
       EXPECT_EQ(one.renumber_star_faces(&numbered_before, 1), expected) << name;
       EXPECT_EQ(by_blocks.renumber_star_faces(&every_third, 3), expected) << name;
       ASSERT_EQ(every_third.size(), (n + 2) / 3 + 1) << name;
@@ -393,11 +398,44 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
 #ifdef CGAL_LINKED_WITH_TBB
 TEST(CompactEngine, ParallelRunsGiveTheSequentialResult)
 {
+  Mesh small, large;
+  if(!load_optional_mesh("mannequin-devil.off", small)) SMI::make_jittered_sphere(5, 1, 0.6, 4, small);
+  // Large enough for the set-up to run on the threads too (40,962 vertices):
+  // the tiles of the schedule then grow beside the reference normals.
+  SMI::make_jittered_sphere(6, 1, 0.6, 9, large);
+  ASSERT_LT(num_vertices(small), SMI::internal::parallel_set_up_minimum);
+  ASSERT_GE(num_vertices(large), SMI::internal::parallel_set_up_minimum);
+  for(const Mesh* base : {&small, &large})
+  {
+    Mesh sequential = *base;
+    const auto report = SMI::trapezium_drawing(sequential, params::number_of_iterations(3));
+    for(int threads : {1, 2, 3})
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      Mesh parallel = *base;
+      const auto parallel_report = SMI::trapezium_drawing<CGAL::Parallel_tag>(parallel, params::number_of_iterations(3));
+      EXPECT_EQ(positions(parallel), positions(sequential)) << threads << " threads, " << num_vertices(*base);
+      EXPECT_EQ(parallel_report.moved_vertices_per_pass, report.moved_vertices_per_pass);
+    }
+  }
+}
+
+TEST(CompactEngine, ParallelRunsOnAMeshWithRemovedFacesGiveTheSequentialResult)
+{
+  // Removed faces (garbage not collected): the face range skips them, and the
+  // parallel set-up walks it in blocks (Blocked_walk) rather than by position.
   Mesh base;
-  if(!load_optional_mesh("mannequin-devil.off", base)) SMI::make_jittered_sphere(5, 1, 0.6, 4, base);
+  SMI::make_jittered_sphere(6, 1, 0.6, 9, base);
+  std::vector<Mesh::Face_index> doomed;
+  for(auto f : faces(base))
+    if(std::size_t(f) % 997 == 0) doomed.push_back(f);
+  for(auto f : doomed) CGAL::Euler::remove_face(halfedge(f, base), base);
+  ASSERT_TRUE(base.has_garbage());
+  ASSERT_GE(num_vertices(base), SMI::internal::parallel_set_up_minimum);
   Mesh sequential = base;
   const auto report = SMI::trapezium_drawing(sequential, params::number_of_iterations(3));
-  for(int threads : {1, 2, 3})
+  EXPECT_GT(report.moved_vertices_per_pass.front(), 0u);
+  for(int threads : {2, 3})
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     Mesh parallel = base;
@@ -574,3 +612,62 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
   }
 }
 #endif
+
+// The per-vertex and per-face arrays of a call ask the kernel for huge pages
+// (large_array.h, issue 6): the mapping that holds a large one carries the
+// advice ("hg" among its VmFlags), so that its first writes fault once per
+// 2 MiB rather than once per 4 KiB. Linux only, and only where transparent
+// huge pages are not switched off.
+TEST(LargeArray, LargeBlocksCarryTheHugePageAdvice)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(CGAL_SURFACE_MESH_IMPROVEMENT_NO_HUGE_PAGES)
+  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode;
+  std::getline(thp, mode);
+  if(mode.empty() || mode.find("[never]") != std::string::npos) GTEST_SKIP() << "transparent huge pages are off";
+  // The VmFlags of the mapping that holds `address`, from /proc/self/smaps.
+  const auto flags_at = [](const void* address) {
+    std::ifstream smaps("/proc/self/smaps");
+    const auto at = reinterpret_cast<std::uintptr_t>(address);
+    bool inside = false;
+    for(std::string line; std::getline(smaps, line);)
+    {
+      unsigned long long first = 0, last = 0;
+      char dash = 0;
+      std::istringstream head(line);
+      if(head >> std::hex >> first >> dash >> last && dash == '-' && line.find(':') > line.find(' '))
+        inside = first <= at && at < last;
+      else if(inside && line.rfind("VmFlags:", 0) == 0)
+        return line;
+    }
+    return std::string();
+  };
+  SMI::internal::Large_array<std::uint32_t> large(std::size_t(3) << 20, 7); // 12 MiB
+  const std::string flags = flags_at(large.data() + large.size() / 2);
+  ASSERT_FALSE(flags.empty()) << "no mapping found in /proc/self/smaps";
+  EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
+  EXPECT_EQ(large[large.size() / 2], 7u);
+#else
+  GTEST_SKIP() << "huge-page advice is for Linux";
+#endif
+}
+
+// Blocked_walk visits every element of a forward range once, in blocks, on any
+// number of threads, and counts them.
+TEST(IndexLoop, BlockedWalkVisitsEveryElementOnce)
+{
+  std::list<std::size_t> values;
+  for(std::size_t i = 0; i < 10001; ++i) values.push_back(i);
+  const SMI::internal::Blocked_walk<std::list<std::size_t>::const_iterator> walk(values, 1000);
+  EXPECT_EQ(walk.size(), values.size());
+  for(bool parallel : {false, true})
+  {
+    std::vector<std::atomic<int>> seen(values.size());
+    walk.for_each(parallel, [&](std::size_t v) { ++seen[v]; });
+    for(std::size_t i = 0; i < seen.size(); ++i) ASSERT_EQ(seen[i].load(), 1) << i << (parallel ? " parallel" : "");
+  }
+  const std::list<std::size_t> none;
+  const SMI::internal::Blocked_walk<std::list<std::size_t>::const_iterator> empty(none);
+  EXPECT_EQ(empty.size(), 0u);
+  empty.for_each(true, [&](std::size_t) { ADD_FAILURE() << "an empty range has no element"; });
+}

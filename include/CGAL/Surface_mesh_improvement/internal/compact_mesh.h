@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_COMPACT_MESH_H
 
 #include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
+#include <CGAL/Surface_mesh_improvement/internal/large_array.h>
 #include <CGAL/Surface_mesh_improvement/internal/mesh_access.h>
 #include <CGAL/Surface_mesh_improvement/internal/signed_quality_kernels.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
@@ -50,8 +51,8 @@ struct Index_span
 // Compressed rows: row r is values[start[r] .. start[r + 1]).
 struct Index_rows
 {
-  std::vector<std::uint32_t> start{0};
-  std::vector<std::uint32_t> values;
+  Large_array<std::uint32_t> start{0};
+  Large_array<std::uint32_t> values;
 
   void close_row() { start.push_back(std::uint32_t(values.size())); }
   Index_span row(std::size_t r) const { return {values.data() + start[r], values.data() + start[r + 1]}; }
@@ -74,7 +75,7 @@ public:
   std::size_t size() const { return p_.size(); }
 
 private:
-  std::vector<Vec3> p_;
+  Large_array<Vec3> p_;
 };
 
 // A Surface_mesh point property of double coordinates, with the mesh's own
@@ -259,19 +260,19 @@ public:
     }
     // Per ring entry; empty while every ring entry so far is joined by an edge
     // (a triangle mesh), since then it would hold only ones (issue 6: memory).
-    std::vector<std::uint8_t> joined_by_edge;
+    Large_array<std::uint8_t> joined_by_edge;
     // Per star entry from entry star_corner_first on (where the first STORED
     // vertex begins); empty while every vertex so far is a FAN or FACE_RECORDS one.
-    std::vector<Local_corners> star_corner;
+    Large_array<Local_corners> star_corner;
     std::size_t star_corner_first = 0;
-    std::vector<std::uint8_t> layout;          // per slot, a Star_layout
+    Large_array<std::uint8_t> layout;          // per slot, a Star_layout
     std::size_t stored_vertices = 0;           // slots of layout STORED
     // Per slot, for FAN vertices (see Star_layout); empty while there is none.
-    std::vector<std::uint32_t> fan_rotation;
-    std::vector<vertex_descriptor> free_vertex;
-    std::vector<std::uint32_t> free_index;
+    Large_array<std::uint32_t> fan_rotation;
+    Large_array<vertex_descriptor> free_vertex;
+    Large_array<std::uint32_t> free_index;
     // Per slot; empty while no vertex so far slides on a curve, for the same reason.
-    std::vector<std::array<std::uint32_t, 2>> curve;
+    Large_array<std::array<std::uint32_t, 2>> curve;
 
     bool joined(std::size_t entry) const { return joined_by_edge.empty() || joined_by_edge[entry] != 0; }
     // Records a new ring entry (the last of ring.values) and whether it is joined by an edge.
@@ -333,13 +334,13 @@ public:
       {
         const bool unlike = star.start[slot + 1] - star.start[slot] != ring.start[slot + 1] - ring.start[slot];
         star.start.pop_back();
-        if(unlike && --unlike_rows == 0) std::vector<std::uint32_t>().swap(star.start);
+        if(unlike && --unlike_rows == 0) Large_array<std::uint32_t>().swap(star.start);
       }
       ring.values.resize(ring.start[slot]);
       if(!joined_by_edge.empty()) joined_by_edge.resize(ring.start[slot]);
       ring.start.pop_back();
       star.values.resize(star_first);
-      if(layout.back() == STORED && --stored_vertices == 0) std::vector<Local_corners>().swap(star_corner);
+      if(layout.back() == STORED && --stored_vertices == 0) Large_array<Local_corners>().swap(star_corner);
       if(!star_corner.empty()) star_corner.resize(star_first - star_corner_first);
       layout.pop_back();
       if(!fan_rotation.empty()) fan_rotation.pop_back();
@@ -352,7 +353,7 @@ public:
     // permutation of the slots). Array by array, each given back once copied,
     // as in joined(): at no moment are all the records held twice. With
     // `parallel`, each array is copied on all TBB threads.
-    void reorder(const std::vector<std::uint32_t>& order, bool parallel)
+    void reorder(const Large_array<std::uint32_t>& order, bool parallel)
     {
       const std::size_t n = order.size();
       // Per-slot arrays (lazy ones stay empty).
@@ -363,16 +364,16 @@ public:
         values.swap(to);
       };
       // The row starts in the new order, from the old ones.
-      const auto new_starts = [&](const std::vector<std::uint32_t>& starts) {
-        std::vector<std::uint32_t> to;
+      const auto new_starts = [&](const Large_array<std::uint32_t>& starts) {
+        Large_array<std::uint32_t> to;
         to.reserve(n + 1);
         to.push_back(0);
         for(std::uint32_t slot : order) to.push_back(to.back() + starts[slot + 1] - starts[slot]);
         return to;
       };
       // Per-entry arrays, of rows at `from` (the old starts) going to `to` (the new ones).
-      const auto per_entry = [&](auto& values, const std::vector<std::uint32_t>& from,
-                                 const std::vector<std::uint32_t>& to) {
+      const auto per_entry = [&](auto& values, const Large_array<std::uint32_t>& from,
+                                 const Large_array<std::uint32_t>& to) {
         if(values.empty()) return;
         std::decay_t<decltype(values)> moved(values.size());
         for_each_index(n, parallel, [&](std::size_t i) {
@@ -380,11 +381,11 @@ public:
         });
         values.swap(moved);
       };
-      const std::vector<std::uint32_t> ring_start = new_starts(ring.start);
+      const Large_array<std::uint32_t> ring_start = new_starts(ring.start);
       const bool shared = star.start.empty();
-      const std::vector<std::uint32_t> star_start = shared ? std::vector<std::uint32_t>() : new_starts(star.start);
-      const std::vector<std::uint32_t>& old_star = shared ? ring.start : star.start;
-      const std::vector<std::uint32_t>& new_star = shared ? ring_start : star_start;
+      const Large_array<std::uint32_t> star_start = shared ? Large_array<std::uint32_t>() : new_starts(star.start);
+      const Large_array<std::uint32_t>& old_star = shared ? ring.start : star.start;
+      const Large_array<std::uint32_t>& new_star = shared ? ring_start : star_start;
       // Stored places: from the first STORED vertex of the new order on; the
       // entries of the other vertices after it are never read.
       if(!star_corner.empty())
@@ -392,7 +393,7 @@ public:
         std::size_t i = 0;
         while(i < n && layout[order[i]] != STORED) ++i;
         const std::size_t first = new_star[i];
-        std::vector<Local_corners> to(star.values.size() - first);
+        Large_array<Local_corners> to(star.values.size() - first);
         for_each_index(n - i, parallel, [&](std::size_t k) {
           const std::uint32_t slot = order[i + k];
           // Only STORED vertices' entries are read; one with no star face may
@@ -422,11 +423,11 @@ public:
     // are joined one at a time, each part's given back once copied: at no
     // moment are all the records held twice (issue 6: the peak memory of a
     // parallel set-up).
-    static Free_vertex_records joined(std::vector<Free_vertex_records>& parts)
+    static Free_vertex_records joined(Large_array<Free_vertex_records>& parts)
     {
       Free_vertex_records r;
       // The sizes of every part, taken before any of its arrays is given back.
-      std::vector<std::size_t> per_vertex, per_ring_entry;
+      Large_array<std::size_t> per_vertex, per_ring_entry;
       std::size_t vertices = 0, ring_entries = 0, star_entries = 0;
       for(const Free_vertex_records& p : parts)
       {
@@ -453,7 +454,7 @@ public:
       };
       // counts[c] entries of part c; a lazy array (empty in a part that does
       // not need it) is filled with `fill` there, unless every part's is empty.
-      const auto join = [&](auto Free_vertex_records::*field, const std::vector<std::size_t>& counts, auto fill) {
+      const auto join = [&](auto Free_vertex_records::*field, const Large_array<std::size_t>& counts, auto fill) {
         auto& to = r.*field;
         bool any = false;
         for(const Free_vertex_records& p : parts) any = any || !(p.*field).empty();
@@ -564,9 +565,10 @@ public:
   // at a million vertices these walks over the face graph are most of the
   // set-up. With `parallel`, chunks of candidates are walked on all TBB
   // threads and their records joined in order: the same records as one by
-  // one. `ring_entries_per_vertex` sizes the arrays.
-  template <class IsCurveEdge, class Keep>
-  void add_free_vertices(const std::vector<vertex_descriptor>& candidates, const IsCurveEdge& is_curve_edge,
+  // one. `ring_entries_per_vertex` sizes the arrays. `candidates` is a
+  // contiguous array of vertex descriptors (a std::vector or a Large_array).
+  template <class VertexArray, class IsCurveEdge, class Keep>
+  void add_free_vertices(const VertexArray& candidates, const IsCurveEdge& is_curve_edge,
                          const Keep& keep, bool parallel, std::size_t ring_entries_per_vertex)
   {
     const auto add_range = [&](Free_vertex_records& r, std::size_t first, std::size_t last) {
@@ -593,7 +595,7 @@ public:
 #ifdef CGAL_LINKED_WITH_TBB
     if(parallel && n > chunk)
     {
-      std::vector<Free_vertex_records> parts((n + chunk - 1) / chunk);
+      Large_array<Free_vertex_records> parts((n + chunk - 1) / chunk);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, parts.size(), 1), [&](const tbb::blocked_range<std::size_t>& b) {
         for(std::size_t c = b.begin(); c != b.end(); ++c)
         {
@@ -625,7 +627,7 @@ public:
   // order[i] (`order` a permutation of the slots). The engine visits its
   // vertices tile by tile (see Visit_schedule); with the records in that order,
   // a tile's rows are neighbours in memory (issue 6: cache misses).
-  void reorder_free_vertices(const std::vector<std::uint32_t>& order, bool parallel = false)
+  void reorder_free_vertices(const Large_array<std::uint32_t>& order, bool parallel = false)
   {
     CGAL_precondition(order.size() == r_.free_vertex.size());
     r_.reorder(order, parallel);
@@ -743,7 +745,7 @@ public:
   // The reference normals of the quality check (unit, by face index), once the
   // engine has computed them; none without the check. star_normal() measures
   // in their frame, so that a rule's tangent plane is the one the check uses.
-  void set_reference_normals(const std::vector<Vec3f>* normals) { reference_normals_ = normals; }
+  void set_reference_normals(const Large_array<Vec3f>* normals) { reference_normals_ = normals; }
   // The unit normal of the star of `slot`: its mean reference normal (robust
   // to a folded face), or the direction of its vector area without them.
   Vec3 star_normal(std::size_t slot) const
@@ -782,8 +784,8 @@ public:
   {
     CGAL_precondition(every_star_has_places());
     face_count_after_release_ = number_of_face_indices();
-    std::vector<std::uint32_t>().swap(corner_);
-    std::vector<std::uint32_t>().swap(corner_start_);
+    Large_array<std::uint32_t>().swap(corner_);
+    Large_array<std::uint32_t>().swap(corner_start_);
     face_corners_released_ = true;
   }
 
@@ -809,11 +811,11 @@ public:
   // corner of smallest slot, from prefix sums of the counts of the slots) gave
   // the same numbers but took two to four times as long on 2 threads, from
   // 12,977 to 828,673 vertices, for its three passes over the rows.
-  std::vector<std::uint32_t> renumber_star_faces(std::vector<std::uint32_t>* numbered_before = nullptr,
+  Large_array<std::uint32_t> renumber_star_faces(Large_array<std::uint32_t>* numbered_before = nullptr,
                                                  std::size_t block = 1)
   {
     CGAL_precondition(face_corners_released_ && block > 0);
-    std::vector<std::uint32_t> new_number(face_count_after_release_, no_slot);
+    Large_array<std::uint32_t> new_number(face_count_after_release_, no_slot);
     const std::size_t n = number_of_free_vertices();
     if(numbered_before) numbered_before->assign((n + block - 1) / block + 1, 0);
     std::uint32_t next = 0;
@@ -886,11 +888,11 @@ private:
   // when every face index has the same number of corners, corner_[d f .. d f + d)
   // with d = uniform_degree_ and no corner_start_ (4 bytes a face less at the
   // peak of a call, issue 6).
-  std::vector<std::uint32_t> corner_start_, corner_;
+  Large_array<std::uint32_t> corner_start_, corner_;
   std::uint32_t uniform_degree_ = 0;
   bool face_corners_released_ = false;
   std::size_t face_count_after_release_ = 0;
-  const std::vector<Vec3f>* reference_normals_ = nullptr;
+  const Large_array<Vec3f>* reference_normals_ = nullptr;
 
   // The corners of every face, on all TBB threads, when the face indices are
   // 0 .. face_count - 1 and every face has as many corners as the first (a
@@ -898,21 +900,21 @@ private:
   bool read_uniform_corners_in_parallel(std::size_t face_count)
   {
 #ifdef CGAL_LINKED_WITH_TBB
-    std::vector<face_descriptor> listed(faces(pmesh_).begin(), faces(pmesh_).end());
-    if(listed.size() != face_count || face_count == 0) return false;
-    const std::size_t d = halfedges_around_face(halfedge(listed.front(), pmesh_), pmesh_).size();
+    const Blocked_walk<typename GT::face_iterator> face_walk(faces(pmesh_));
+    if(face_walk.size() != face_count || face_count == 0) return false;
+    const std::size_t d = halfedges_around_face(halfedge(*faces(pmesh_).begin(), pmesh_), pmesh_).size();
     if(d == 0 || d > 0xFFFF) return false;
     corner_.assign(d * face_count, 0);
     std::atomic<bool> uniform(true);
-    for_each_index(face_count, true, [&](std::size_t i) {
-      const std::size_t f = get(fim_, listed[i]);
+    face_walk.for_each(true, [&](face_descriptor face) {
+      const std::size_t f = get(fim_, face);
       if(f >= face_count)
       {
         uniform = false;
         return;
       }
       std::size_t k = 0;
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(listed[i], pmesh_), pmesh_))
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(face, pmesh_), pmesh_))
       {
         if(k < d) corner_[d * f + k] = std::uint32_t(get(vim_, target(h, pmesh_)));
         ++k;
@@ -921,11 +923,11 @@ private:
     });
     if(!uniform)
     {
-      std::vector<std::uint32_t>().swap(corner_);
+      Large_array<std::uint32_t>().swap(corner_);
       return false;
     }
     uniform_degree_ = std::uint32_t(d);
-    std::vector<std::uint32_t>().swap(corner_start_);
+    Large_array<std::uint32_t>().swap(corner_start_);
     return true;
 #else
     (void)face_count;
@@ -947,7 +949,7 @@ private:
     for(std::size_t f = 0; f < faces; ++f)
       if(corner_start_[f] != d * f) return;
     uniform_degree_ = d;
-    std::vector<std::uint32_t>().swap(corner_start_);
+    Large_array<std::uint32_t>().swap(corner_start_);
   }
   // The halfedges pointing to one vertex, in the order halfedges_around_target() gives them.
   using Halfedges_in = boost::container::small_vector<halfedge_descriptor, 16>;
@@ -1088,7 +1090,7 @@ private:
   }
 
   Free_vertex_records r_;
-  std::vector<std::uint32_t> slot_of_index_;
+  Large_array<std::uint32_t> slot_of_index_;
 };
 
 // The centroid of the edge neighbours of the free vertex of `slot`, moved into

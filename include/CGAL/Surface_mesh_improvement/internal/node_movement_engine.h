@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh_improvement/Improvement_report.h>
 #include <CGAL/Surface_mesh_improvement/internal/compact_mesh.h>
 #include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
+#include <CGAL/Surface_mesh_improvement/internal/large_array.h>
 #include <CGAL/Surface_mesh_improvement/internal/surface_distance.h>
 #include <CGAL/Surface_mesh_improvement/parameters.h>
 #include <CGAL/Surface_mesh_improvement/internal/reference_normals.h>
@@ -211,9 +212,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   const bool parallel_set_up = settings.parallel && std::size_t(num_vertices(pmesh)) >= parallel_set_up_minimum;
   Compact cm(pmesh, vpm, vim, fim, parallel_set_up);
   // The caller's vertices that may move: not constrained, not isolated, each once.
-  std::vector<vertex_descriptor> candidates;
+  Large_array<vertex_descriptor> candidates;
   {
-    std::vector<char> listed(cm.number_of_vertex_indices(), 0);
+    Large_array<char> listed(cm.number_of_vertex_indices(), 0);
     for(vertex_descriptor v : vertex_range)
     {
       if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge() || get(is_constrained, v)) continue;
@@ -243,13 +244,13 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   const std::size_t mesh_vertices = (std::max)(std::size_t(num_vertices(pmesh)), std::size_t(1));
   cm.add_free_vertices(candidates, is_curve_edge, moves, parallel_set_up,
                        std::size_t(num_halfedges(pmesh)) / mesh_vertices + 1);
-  std::vector<vertex_descriptor>().swap(candidates);
+  Large_array<vertex_descriptor>().swap(candidates);
   const std::size_t n_free = cm.number_of_free_vertices();
   report.number_of_free_vertices = n_free;
   if(n_free == 0 || settings.number_of_iterations == 0) return report;
 
   // In single precision: a frame for the sign, needed for a whole call, one per face (issue 6: memory).
-  std::vector<Vec3f> reference;
+  Large_array<Vec3f> reference;
   if(settings.use_safety_constraints)
   {
     // Throw before anything has moved.
@@ -259,8 +260,6 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           throw std::invalid_argument("Surface_mesh_improvement: face " + std::to_string(f) + " has " +
                                       std::to_string(cm.corners_of(f).size()) +
                                       " sides; only triangles and quadrilaterals have a signed quality");
-    reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, parallel_set_up).normal_of_face;
-    cm.set_reference_normals(&reference);
   }
 
   // Hard bounds, from a frozen copy of the input.
@@ -366,6 +365,24 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return true;
   };
 
+  // The reference normals (from the working copy's faces, before they go
+  // below) and the tiles of the visiting order (from the records and what the
+  // crease check reads, beyond_ring) need nothing of each other: the tiles
+  // grow on one thread while the reference normals take the others (issue 6:
+  // the growth is sequential).
+  Visit_tiles tiles;
+  const auto grow_tiles = [&]() { tiles = grow_visit_tiles(cm, beyond_ring); };
+  if(settings.use_safety_constraints)
+  {
+    run_both(
+      parallel_set_up,
+      [&]() { reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, parallel_set_up).normal_of_face; },
+      grow_tiles);
+    cm.set_reference_normals(&reference);
+  }
+  else
+    grow_tiles();
+
   // Past this point the quality check and a rule that says so read no face
   // record: with every star known as places, the corners of the faces go
   // before the per-face and per-vertex state of the passes is allocated, so
@@ -380,21 +397,21 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // the per-face and per-vertex state of the passes, so that its scratch is
   // not part of the peak memory of the call.
   const Visit_schedule schedule = make_visit_schedule(
-    cm, beyond_ring, [&](const std::vector<std::uint32_t>& order) { reorder_rows(creases_of, order); },
+    cm, beyond_ring, std::move(tiles), [&](const Large_array<std::uint32_t>& order) { reorder_rows(creases_of, order); },
     parallel_set_up);
   // On that path, every quality_block-th slot, how many faces the rows before
   // it list first (see renumber_star_faces()): the quality cache below then
   // knows which faces a row lists first from their numbers alone.
   constexpr std::size_t quality_block = 4096;
-  std::vector<std::uint32_t> numbered_before;
+  Large_array<std::uint32_t> numbered_before;
   if(cm.face_corners_released())
   {
     // The faces numbered in the visiting order (by the first star that lists
     // them), so that the reference normals and qualities of a tile are
     // neighbours in memory: by the mesh's face indices, each was a cache miss
     // of its own on a large mesh (issue 6).
-    const std::vector<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before, quality_block);
-    std::vector<Vec3f> renumbered(cm.number_of_face_indices());
+    const Large_array<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before, quality_block);
+    Large_array<Vec3f> renumbered(cm.number_of_face_indices());
     for_each_index(new_number.size(), parallel_set_up, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
     });
@@ -408,7 +425,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // Each star face is measured by one of its free corners, the one of the
   // smallest slot, through its places: the same value as from its corners,
   // and no two threads write one face.
-  std::vector<double> quality(settings.use_safety_constraints ? reference.size() : 0, std::nan(""));
+  Large_array<double> quality(settings.use_safety_constraints ? reference.size() : 0, std::nan(""));
   if(settings.use_safety_constraints)
     for_each_index((n_free + quality_block - 1) / quality_block, settings.parallel, 1, [&](std::size_t block) {
       // With the faces renumbered: how many faces the rows before this one list first.
@@ -437,7 +454,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         listed_before += listed_here;
       }
     });
-  std::vector<std::uint32_t>().swap(numbered_before);
+  Large_array<std::uint32_t>().swap(numbered_before);
   auto mean_star_quality = [&]() {
     double sum = 0;
     std::size_t count = 0;
@@ -452,7 +469,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   if(settings.use_safety_constraints) report.mean_star_quality.push_back(mean_star_quality());
 
   // Which vertices to write back (none when the points are worked on in place).
-  std::vector<char> moved_ever(Compact::works_in_place ? 0 : n_free, 0);
+  Large_array<char> moved_ever(Compact::works_in_place ? 0 : n_free, 0);
 
   // Settled vertices. A visit reads only the vertex's patch (its position, its
   // ring's, and the cached qualities of its star, which follow from them), so a
@@ -464,14 +481,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // stamps order the moves as a one-thread run makes them.
   // The normal bound reads two rings out: with it, every vertex is visited.
   const bool may_skip = !bound_normals;
-  std::vector<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0, 0);
+  Large_array<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0, 0);
   struct Settled // 8 bytes: one per free vertex, so it counts in the peak memory of a call (issue 6)
   {
     std::uint32_t since = 0;   // the sweep of the visit that moved nothing; 0 when not settled
     std::uint16_t bounded = 0; // how many tries the bounds refused in it (a visit makes at most a few hundred)
     std::int8_t outcome = 0;   // what that visit returned (0 or -1)
   };
-  std::vector<Settled> settled(may_skip ? n_free : 0);
+  Large_array<Settled> settled(may_skip ? n_free : 0);
   std::uint32_t sweep = 0; // the last class sweep of the previous round, from 0
   auto ring_moved_since = [&](std::uint32_t slot, std::uint32_t since) {
     for(std::uint32_t w : cm.ring(slot))

@@ -6,6 +6,7 @@
 
 #include <CGAL/Surface_mesh_improvement/internal/compact_mesh.h>
 #include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
+#include <CGAL/Surface_mesh_improvement/internal/large_array.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -40,7 +41,7 @@ constexpr double planarity_tolerance = 1e-9;
 template <class Normal>
 struct Reference_normals_of
 {
-  std::vector<Normal> normal_of_face; // unit vectors, indexed by the face index map
+  Large_array<Normal> normal_of_face; // unit vectors, indexed by the face index map
   bool plane_mesh = false;            // true when one plane normal serves every face
 };
 using Reference_normals = Reference_normals_of<Vec3>;
@@ -70,9 +71,9 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   // memory a call needs. The total area is summed by blocks of faces, then
   // block after block, so that it does not depend on the thread count.
   // (Face indices that are no face have no corners: zero area.)
-  std::vector<Normal>& unit = result.normal_of_face;
+  Large_array<Normal>& unit = result.normal_of_face;
   constexpr std::size_t block = 4096;
-  std::vector<Vec3> block_area((face_count + block - 1) / block);
+  Large_array<Vec3> block_area((face_count + block - 1) / block);
   for_each_index(block_area.size(), parallel, 1, [&](std::size_t b) {
     Vec3 sum;
     for(std::size_t i = b * block; i < (std::min)(face_count, (b + 1) * block); ++i)
@@ -98,10 +99,16 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
     const Vec3 origin = cm.point(cm.index(*vertices(pmesh).begin()));
-    double max_offset = 0;
+    const double tolerance = planarity_tolerance * length(hi - lo);
+    // A curved surface leaves the plane within its first few vertices.
+    bool planar = true;
     for(auto v : vertices(pmesh))
-      max_offset = std::max(max_offset, std::abs(dot(cm.point(cm.index(v)) - origin, plane_normal)));
-    if(max_offset <= planarity_tolerance * length(hi - lo))
+      if(!(std::abs(dot(cm.point(cm.index(v)) - origin, plane_normal)) <= tolerance))
+      {
+        planar = false;
+        break;
+      }
+    if(planar)
     {
       std::fill(result.normal_of_face.begin(), result.normal_of_face.end(), stored(plane_normal));
       result.plane_mesh = true;
@@ -112,10 +119,9 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   // Sound faces: not degenerate, and not turned against their edge neighbours.
   // Face by face, on all TBB threads when `parallel`: each writes its own flag.
   using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
-  const std::vector<face_descriptor> listed(faces(pmesh).begin(), faces(pmesh).end());
-  std::vector<char> sound(face_count, 0);
-  for_each_index(listed.size(), parallel, [&](std::size_t k) {
-    const face_descriptor f = listed[k];
+  const Blocked_walk<typename boost::graph_traits<PolygonMesh>::face_iterator> face_walk(faces(pmesh));
+  Large_array<char> sound(face_count, 0);
+  face_walk.for_each(parallel, [&](face_descriptor f) {
     const std::uint32_t i = std::uint32_t(get(fim, f));
     const Vec3 n = unit[i];
     if(n == Vec3() || cm.signed_quality_of(i, n) < sound_face_min_quality) return;
@@ -129,8 +135,7 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   // An unsound face takes the area-weighted normal of the sound faces around
   // it; it reads the vector areas of sound faces only (recomputed), so
   // replacing the unit normals of unsound faces in place is safe, in any order.
-  for_each_index(listed.size(), parallel, [&](std::size_t k) {
-    const face_descriptor f = listed[k];
+  face_walk.for_each(parallel, [&](face_descriptor f) {
     const std::size_t i = get(fim, f);
     if(sound[i]) return;
     Vec3 from_sound, from_all;

@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_IMPROVEMENT_INTERNAL_VISIT_SCHEDULE_H
 
 #include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
+#include <CGAL/Surface_mesh_improvement/internal/large_array.h>
 
 #include <boost/container/small_vector.hpp>
 
@@ -52,13 +53,13 @@ inline std::size_t visit_tile_size(std::size_t n)
 struct Visit_schedule
 {
   // Tile t holds the slots tile_start[t] .. tile_start[t + 1] - 1.
-  std::vector<std::uint32_t> tile_start{0};
+  Large_array<std::uint32_t> tile_start{0};
   // Round r holds the tiles round_start[r] .. round_start[r + 1] - 1.
-  std::vector<std::uint32_t> round_start{0};
+  Large_array<std::uint32_t> round_start{0};
   // The class of each slot within its tile. Below the tile size: a greedy
   // colour is at most the number of neighbours coloured before it.
-  std::vector<std::uint16_t> colour;
-  std::vector<std::uint16_t> classes_of_tile; // how many classes each tile has
+  Large_array<std::uint16_t> colour;
+  Large_array<std::uint16_t> classes_of_tile; // how many classes each tile has
   std::size_t classes = 0;                     // the most classes of a tile
 
   std::size_t number_of_tiles() const { return tile_start.size() - 1; }
@@ -77,7 +78,7 @@ struct Visit_schedule
 // Per-slot rows (may be empty) in a new order of the slots: row i takes the
 // row of old slot order[i]. For the per-slot lists that go with the records
 // of a Compact_mesh when make_visit_schedule() gives them new slots.
-inline void reorder_rows(std::vector<std::vector<std::uint32_t>>& rows, const std::vector<std::uint32_t>& order)
+inline void reorder_rows(std::vector<std::vector<std::uint32_t>>& rows, const Large_array<std::uint32_t>& order)
 {
   if(rows.empty()) return;
   std::vector<std::vector<std::uint32_t>> to(order.size());
@@ -85,42 +86,52 @@ inline void reorder_rows(std::vector<std::vector<std::uint32_t>>& rows, const st
   rows.swap(to);
 }
 
-// Builds the schedule of the free vertices of `cm` and gives them their new
-// slots (see Visit_schedule): `cm`'s records and `also_apart` (per slot; may
-// be empty) are reordered, and `reorder(order)` is called for the caller's own
-// per-slot data, new slot i being old slot order[i]. Deterministic: it
-// depends on the records of `cm` only, not on `parallel` (whether the steps
-// that allow it run on all TBB threads). `tile_size` 0 stands for
+// The free neighbours of `slot` in `cm`, as slots: its ring, and what its
+// checks read beyond it (`also_apart`, per slot; may be empty).
+template <class Compact, class Body>
+void for_each_free_neighbour(const Compact& cm, const std::vector<std::vector<std::uint32_t>>& also_apart,
+                             std::size_t slot, const Body& body)
+{
+  for(std::uint32_t w : cm.ring(slot))
+  {
+    const std::uint32_t other = cm.slot_of_index(w);
+    if(other != Compact::no_slot) body(other);
+  }
+  if(!also_apart.empty())
+    for(std::uint32_t w : also_apart[slot])
+    {
+      const std::uint32_t other = cm.slot_of_index(w);
+      if(other != Compact::no_slot) body(other);
+    }
+}
+
+// The tiles of a visit schedule (see Visit_schedule), before their rounds.
+struct Visit_tiles
+{
+  Large_array<std::uint32_t> tile_of;       // per slot
+  Large_array<std::uint32_t> grown;         // the slots tile by tile, each tile in the order it was reached
+  Large_array<std::uint32_t> tile_first{0}; // tile t is grown[tile_first[t] .. tile_first[t + 1])
+};
+
+// Grows the tiles breadth-first, on one thread: each step depends on the
+// ones before. It only reads `cm`, so that the engine can run it beside the
+// reference normals (issue 6: about 0.03 s at 828,673 vertices, on one thread
+// in a set-up that otherwise runs on all). `tile_size` 0 stands for
 // visit_tile_size(n).
-template <class Compact, class Reorder>
-Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart,
-                                   const Reorder& reorder, bool parallel = false, std::size_t tile_size = 0)
+template <class Compact>
+Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<std::uint32_t>>& also_apart,
+                             std::size_t tile_size = 0)
 {
   constexpr std::uint32_t none = 0xFFFFFFFFu;
   const std::size_t n = cm.number_of_free_vertices();
   if(tile_size == 0) tile_size = visit_tile_size(n);
   tile_size = (std::max)(std::min(tile_size, std::size_t(0xFFFF)), std::size_t(1)); // colours fit 16 bits
-  // The free neighbours of a slot, as slots: its ring, and what its checks read beyond it.
-  auto for_each_free_neighbour = [&](std::size_t slot, auto&& body) {
-    for(std::uint32_t w : cm.ring(slot))
-    {
-      const std::uint32_t other = cm.slot_of_index(w);
-      if(other != Compact::no_slot) body(other);
-    }
-    if(!also_apart.empty())
-      for(std::uint32_t w : also_apart[slot])
-      {
-        const std::uint32_t other = cm.slot_of_index(w);
-        if(other != Compact::no_slot) body(other);
-      }
-  };
-
-  // Tiles, grown breadth-first: `grown` lists the slots tile by tile, each tile
-  // in the order it was reached.
-  std::vector<std::uint32_t> tile_of(n, none);
-  std::vector<std::uint32_t> grown;
+  Visit_tiles result;
+  Large_array<std::uint32_t>& tile_of = result.tile_of;
+  Large_array<std::uint32_t>& grown = result.grown;
+  Large_array<std::uint32_t>& tile_first = result.tile_first;
+  tile_of.assign(n, none);
   grown.reserve(n);
-  std::vector<std::uint32_t> tile_first{0};
   for(std::size_t seed = 0; seed < n; ++seed)
   {
     if(tile_of[seed] != none) continue;
@@ -129,13 +140,34 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
     tile_of[seed] = tile;
     grown.push_back(std::uint32_t(seed));
     for(std::size_t next = first; next < grown.size() && grown.size() - first < tile_size; ++next)
-      for_each_free_neighbour(grown[next], [&](std::uint32_t other) {
+      for_each_free_neighbour(cm, also_apart, grown[next], [&](std::uint32_t other) {
         if(tile_of[other] != none || grown.size() - first >= tile_size) return;
         tile_of[other] = tile;
         grown.push_back(other);
       });
     tile_first.push_back(std::uint32_t(grown.size()));
   }
+  return result;
+}
+
+// Builds the schedule of the free vertices of `cm` from `grown`, the tiles
+// grow_visit_tiles() gave for the same records and `also_apart`, and gives
+// the vertices their new slots (see Visit_schedule): `cm`'s records and
+// `also_apart` (per slot; may be empty) are reordered, and `reorder(order)`
+// is called for the caller's own per-slot data, new slot i being old slot
+// order[i]. Deterministic: it depends on the records of `cm` only, not on
+// `parallel` (whether the steps that allow it run on all TBB threads).
+template <class Compact, class Reorder>
+Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart, Visit_tiles grown_tiles,
+                                   const Reorder& reorder, bool parallel = false)
+{
+  const std::size_t n = cm.number_of_free_vertices();
+  const auto for_each_free_neighbour = [&](std::size_t slot, auto&& body) {
+    internal::for_each_free_neighbour(cm, also_apart, slot, body);
+  };
+  Large_array<std::uint32_t>& tile_of = grown_tiles.tile_of;
+  Large_array<std::uint32_t>& grown = grown_tiles.grown;
+  const Large_array<std::uint32_t>& tile_first = grown_tiles.tile_first;
   const std::size_t tiles = tile_first.size() - 1;
 
   // Rounds: greedy colours of the tiles, in tile order, apart from the
@@ -152,7 +184,7 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
     list.erase(std::unique(list.begin(), list.end()), list.end());
     list.shrink_to_fit();
   });
-  std::vector<std::uint32_t> round_of(tiles, 0);
+  Large_array<std::uint32_t> round_of(tiles, 0);
   std::size_t rounds = 0;
   {
     boost::container::small_vector<char, 32> used;
@@ -167,15 +199,15 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
     }
   }
   std::vector<std::vector<std::uint32_t>>().swap(earlier_neighbours);
-  std::vector<std::uint32_t>().swap(tile_of);
+  Large_array<std::uint32_t>().swap(tile_of);
 
   // The new slots: round by round, tiles in tile order within a round.
   Visit_schedule schedule;
-  std::vector<std::uint32_t> by_round(tiles);
+  Large_array<std::uint32_t> by_round(tiles);
   for(std::size_t t = 0; t < tiles; ++t) by_round[t] = std::uint32_t(t);
   std::stable_sort(by_round.begin(), by_round.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return round_of[a] < round_of[b]; });
-  std::vector<std::uint32_t> order;
+  Large_array<std::uint32_t> order;
   order.reserve(n);
   for(std::size_t i = 0; i < tiles; ++i)
   {
@@ -184,17 +216,17 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
     schedule.tile_start.push_back(std::uint32_t(order.size()));
     if(i + 1 == tiles || round_of[by_round[i + 1]] != round_of[t]) schedule.round_start.push_back(std::uint32_t(i + 1));
   }
-  std::vector<std::uint32_t>().swap(grown);
+  Large_array<std::uint32_t>().swap(grown);
   cm.reorder_free_vertices(order, parallel);
   reorder_rows(also_apart, order);
   reorder(order);
-  std::vector<std::uint32_t>().swap(order);
+  Large_array<std::uint32_t>().swap(order);
 
   // Classes within each tile, now a range of slots: greedy in slot order,
   // apart from the neighbours of the same tile coloured before. Tile by tile,
   // in parallel: a tile reads and writes the colours of its own slots only.
   schedule.colour.assign(n, 0);
-  std::vector<std::uint16_t>& classes_of_tile = schedule.classes_of_tile;
+  Large_array<std::uint16_t>& classes_of_tile = schedule.classes_of_tile;
   classes_of_tile.assign(schedule.number_of_tiles(), 0);
   for_each_index(schedule.number_of_tiles(), parallel, 1, [&](std::size_t t) {
     const std::uint32_t first = schedule.tile_start[t];
@@ -216,6 +248,16 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   schedule.classes = 0;
   for(std::uint16_t c : classes_of_tile) schedule.classes = (std::max)(schedule.classes, std::size_t(c));
   return schedule;
+}
+
+// The same, tiles grown first (see grow_visit_tiles(); `tile_size` 0 stands
+// for visit_tile_size(n)).
+template <class Compact, class Reorder>
+Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart,
+                                   const Reorder& reorder, bool parallel = false, std::size_t tile_size = 0)
+{
+  Visit_tiles tiles = grow_visit_tiles(cm, also_apart, tile_size);
+  return make_visit_schedule(cm, also_apart, std::move(tiles), reorder, parallel);
 }
 
 } // namespace internal
