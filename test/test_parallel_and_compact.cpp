@@ -400,11 +400,12 @@ TEST(CompactEngine, ParallelRunsGiveTheSequentialResult)
 {
   Mesh small, large;
   if(!load_optional_mesh("mannequin-devil.off", small)) SMI::make_jittered_sphere(5, 1, 0.6, 4, small);
-  // Large enough for the set-up to run on the threads too (40,962 vertices):
-  // the tiles of the schedule then grow beside the reference normals.
+  // The set-up runs on the threads at both sizes; the walks are cut into
+  // chunks of 1024 candidates on the small mesh and of n / 16 on the large
+  // one (40,962 vertices), which also has more tiles and rounds.
   SMI::make_jittered_sphere(6, 1, 0.6, 9, large);
-  ASSERT_LT(num_vertices(small), SMI::internal::parallel_set_up_minimum);
-  ASSERT_GE(num_vertices(large), SMI::internal::parallel_set_up_minimum);
+  ASSERT_GT(num_vertices(small), 2 * 1024u);
+  ASSERT_GT(num_vertices(large), 16 * 1024u);
   for(const Mesh* base : {&small, &large})
   {
     Mesh sequential = *base;
@@ -431,7 +432,6 @@ TEST(CompactEngine, ParallelRunsOnAMeshWithRemovedFacesGiveTheSequentialResult)
     if(std::size_t(f) % 997 == 0) doomed.push_back(f);
   for(auto f : doomed) CGAL::Euler::remove_face(halfedge(f, base), base);
   ASSERT_TRUE(base.has_garbage());
-  ASSERT_GE(num_vertices(base), SMI::internal::parallel_set_up_minimum);
   Mesh sequential = base;
   const auto report = SMI::trapezium_drawing(sequential, params::number_of_iterations(3));
   EXPECT_GT(report.moved_vertices_per_pass.front(), 0u);
@@ -450,10 +450,8 @@ TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
   // The crease check reads the corners of both faces of a feature edge, beyond
   // the ring: the visit schedule keeps those apart too.
   Mesh base;
-  // Large enough for the set-up to run on the threads too (walks in chunks,
-  // reference normals, schedule): 40,962 vertices.
+  // Large enough for many chunks of walks, tiles and rounds: 40,962 vertices.
   SMI::make_jittered_sphere(6, 1, 0.6, 9, base);
-  ASSERT_GE(num_vertices(base), SMI::internal::parallel_set_up_minimum);
   auto feature = base.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::size_t marked = 0;
   for(auto e : edges(base))
@@ -479,8 +477,8 @@ TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
 
 TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
 {
-  // A grid with a border and feature lines, over 8192 vertices so that the
-  // parallel set-up splits it into chunks: every record, slot by slot, is the
+  // A grid with a border and feature lines, of about 20,000 vertices, which
+  // the parallel set-up splits into 16 chunks: every record, slot by slot, is the
   // sequential one, sliding curves and dropped vertices included. Triangles,
   // quads (whose diagonals are ring entries not joined by an edge), and a mix
   // whose first chunks are all triangles and the later ones quads: the records
@@ -491,7 +489,7 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
   // And triangles whose only curves are two short feature lines, at the lowest
   // and the highest indices (in the last and the first chunk), and border
   // vertices kept only among the lowest indices (the last chunk): the middle
-  // chunk has no sliding vertex and no vertex whose star and ring differ in
+  // chunks have no sliding vertex and no vertex whose star and ring differ in
   // size, so those arrays are lazy there and not in the others.
   Mesh sparse = triangles;
   for(Mesh* mp : {&triangles, &quads, &mixed, &sparse})
@@ -499,7 +497,7 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
     Mesh& m = *mp;
     const bool is_sparse = mp == &sparse;
     const char* name = mp == &triangles ? "triangles" : mp == &quads ? "quads" : mp == &mixed ? "mixed" : "sparse";
-    ASSERT_GT(num_vertices(m), 2 * 8192u);
+    ASSERT_GT(num_vertices(m), 16 * 1024u);
     auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
     const std::size_t n_vertices = num_vertices(m);
     for(auto e : edges(m))

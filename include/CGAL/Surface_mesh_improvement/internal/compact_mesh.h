@@ -591,7 +591,9 @@ public:
       }
     };
     const std::size_t n = candidates.size();
-    constexpr std::size_t chunk = 8192;
+    // Chunks of 1024 to 8192 candidates, about 16 of them on a small mesh so
+    // that the threads get even shares (the records do not depend on it).
+    const std::size_t chunk = (std::min)(std::size_t(8192), (std::max)(std::size_t(1024), n / 16));
 #ifdef CGAL_LINKED_WITH_TBB
     if(parallel && n > chunk)
     {

@@ -100,10 +100,6 @@ struct No_move_observer
 // often enough to stop a long pass, rarely enough to cost nothing.
 constexpr std::size_t callback_block_size = 16384;
 
-// From how many vertices of the mesh the set-up of a call runs on the TBB
-// threads (see move_nodes()).
-constexpr std::size_t parallel_set_up_minimum = 32768;
-
 // Whether a position rule puts positions onto a surface of its own, with
 // `rule.project(v, mesh, p)` (the jet and input-surface projections of
 // projection_rule.h): the engine then puts there every position it tries at a
@@ -205,11 +201,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   Improvement_report report;
   // The set-up (the working copy, the reference normals, the schedule) runs on
-  // the TBB threads for a large mesh only: on a small one its parallel steps
-  // took longer than on one thread (at 12,977 vertices on 2 threads, the walks
-  // 7.4 ms against 2.6 ms). The quality cache, which scales at every size, and
-  // the passes take settings.parallel as it is. Either way gives the same result.
-  const bool parallel_set_up = settings.parallel && std::size_t(num_vertices(pmesh)) >= parallel_set_up_minimum;
+  // the TBB threads whenever the passes do, at every size: it once ran on one
+  // thread below 32,768 vertices, where its parallel steps had been slower,
+  // but since the walks are cut into chunks by the size of the mesh and the
+  // big arrays are advised huge pages, the parallel set-up is the faster one
+  // down to a few hundred vertices (issue 6: at 12,977 vertices on 2 threads,
+  // a whole call of 5 passes took 10.8-11.1 ms with it on one thread, 9.2-9.7 ms
+  // with it on both). Either way gives the same result.
+  const bool parallel_set_up = settings.parallel;
   Compact cm(pmesh, vpm, vim, fim, parallel_set_up);
   // The caller's vertices that may move: not constrained, not isolated, each once.
   Large_array<vertex_descriptor> candidates;
@@ -402,7 +401,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // On that path, every quality_block-th slot, how many faces the rows before
   // it list first (see renumber_star_faces()): the quality cache below then
   // knows which faces a row lists first from their numbers alone.
-  constexpr std::size_t quality_block = 4096;
+  // (1024 rather than more: the first measure runs block by block on the
+  // threads, and a small mesh needs enough blocks to share them evenly.)
+  constexpr std::size_t quality_block = 1024;
   Large_array<std::uint32_t> numbered_before;
   if(cm.face_corners_released())
   {
