@@ -201,15 +201,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   Improvement_report report;
   // The set-up (the working copy, the reference normals, the schedule) runs on
-  // the TBB threads whenever the passes do, at every size: it once ran on one
+  // the TBB threads with settings.parallel, at every size: it once ran on one
   // thread below 32,768 vertices, where its parallel steps had been slower,
   // but since the walks are cut into chunks by the size of the mesh and the
   // big arrays are advised huge pages, the parallel set-up is the faster one
   // down to a few hundred vertices (issue 6: at 12,977 vertices on 2 threads,
   // a whole call of 5 passes took 10.8-11.1 ms with it on one thread, 9.2-9.7 ms
   // with it on both). Either way gives the same result.
-  const bool parallel_set_up = settings.parallel;
-  Compact cm(pmesh, vpm, vim, fim, parallel_set_up);
+  Compact cm(pmesh, vpm, vim, fim, settings.parallel);
   // The caller's vertices that may move: not constrained, not isolated, each once.
   Large_array<vertex_descriptor> candidates;
   {
@@ -241,7 +240,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   };
   // Room for the records at the mesh's mean number of halfedges per vertex.
   const std::size_t mesh_vertices = (std::max)(std::size_t(num_vertices(pmesh)), std::size_t(1));
-  cm.add_free_vertices(candidates, is_curve_edge, moves, parallel_set_up,
+  cm.add_free_vertices(candidates, is_curve_edge, moves, settings.parallel,
                        std::size_t(num_halfedges(pmesh)) / mesh_vertices + 1);
   Large_array<vertex_descriptor>().swap(candidates);
   const std::size_t n_free = cm.number_of_free_vertices();
@@ -374,8 +373,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   if(settings.use_safety_constraints)
   {
     run_both(
-      parallel_set_up,
-      [&]() { reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, parallel_set_up).normal_of_face; },
+      settings.parallel,
+      [&]() { reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, settings.parallel).normal_of_face; },
       grow_tiles);
     cm.set_reference_normals(&reference);
   }
@@ -397,7 +396,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // not part of the peak memory of the call.
   const Visit_schedule schedule = make_visit_schedule(
     cm, beyond_ring, std::move(tiles), [&](const Large_array<std::uint32_t>& order) { reorder_rows(creases_of, order); },
-    parallel_set_up);
+    settings.parallel);
   // On that path, every quality_block-th slot, how many faces the rows before
   // it list first (see renumber_star_faces()): the quality cache below then
   // knows which faces a row lists first from their numbers alone.
@@ -413,7 +412,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     // of its own on a large mesh (issue 6).
     const Large_array<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before, quality_block);
     Large_array<Vec3f> renumbered(cm.number_of_face_indices());
-    for_each_index(new_number.size(), parallel_set_up, [&](std::size_t f) {
+    for_each_index(new_number.size(), settings.parallel, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
     });
     reference.swap(renumbered);
