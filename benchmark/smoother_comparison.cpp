@@ -6,7 +6,9 @@
 // Side-by-side comparison (unless --no-comparison): MESH is subdivided S times
 // with Loop's scheme (default 3), then each smoother runs P passes (default 5)
 // on its own copy of the mesh, in this process, N times (default 3; the jet
-// row once), and the fastest run counts. Prints vertex-iterations per
+// and input-surface rows once), and the fastest run counts. The N runs are
+// taken in rounds, one run of each smoother per round, so that the machine's
+// slower stretches weigh on all smoothers alike. Prints vertex-iterations per
 // second and the ratio to single-threaded TD; the set-up of a TD call (a call
 // with 0 passes) with and without the jet projection; the peak resident memory.
 //
@@ -463,17 +465,75 @@ int main(int argc, char** argv)
       };
     };
 
+    // The smoothers timed `repeats` times run in rounds, one run of each per
+    // round, so that a slower stretch of the machine (this VM's speed drifts
+    // within minutes) weighs on all of them alike rather than on those that
+    // happened to run then: the ratios between them are what the targets read.
+    struct Timed
+    {
+      std::string name;
+      std::function<double()> once;
+    };
+    std::vector<Timed> timed;
     SMI::Improvement_report td_report;
-    run("TD, quality check, 1 thread", repeats, on_copy([&](Mesh& m) {
-          td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
-        }));
+    timed.push_back({"TD, quality check, 1 thread", on_copy([&](Mesh& m) {
+                       td_report = SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(passes));
+                     })});
+#ifdef CGAL_LINKED_WITH_TBB
+    timed.push_back({"TD, quality check, 2 threads", on_copy([&](Mesh& m) { run_td(m, 2, passes); })});
+#endif
+    if(!only_td)
+    {
+      timed.push_back({"Laplacian (this package), 1 thread", on_copy([&](Mesh& m) {
+                         SMI::laplacian_smoothing(m, CGAL::parameters::number_of_iterations(passes));
+                       })});
+      timed.push_back({"CGAL tangential_relaxation", on_copy([&](Mesh& m) {
+                         PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(passes));
+                       })});
+      timed.push_back({"CGAL angle_and_area_smoothing (defaults)", on_copy([&](Mesh& m) {
+                         PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(passes));
+                       })});
+#ifdef SMI_WITH_OPENMESH
+      timed.push_back({"OpenMesh JacobiLaplaceSmootherT (tangential, C0)", [&] {
+                         using OM = OpenMesh::TriMesh_ArrayKernelT<>;
+                         OM om;
+                         std::vector<OM::VertexHandle> handles;
+                         for(auto v : vertices(base))
+                           handles.push_back(om.add_vertex(
+                             OM::Point(float(base.point(v).x()), float(base.point(v).y()), float(base.point(v).z()))));
+                         for(auto f : faces(base))
+                         {
+                           std::vector<OM::VertexHandle> c;
+                           for(auto v : CGAL::vertices_around_face(halfedge(f, base), base)) c.push_back(handles[std::size_t(v)]);
+                           om.add_face(c);
+                         }
+                         om.request_vertex_normals();
+                         om.request_face_normals();
+                         om.update_normals();
+                         return seconds_of([&] {
+                           OpenMesh::Smoother::JacobiLaplaceSmootherT<OM> smoother(om);
+                           smoother.initialize(OpenMesh::Smoother::SmootherT<OM>::Tangential,
+                                               OpenMesh::Smoother::SmootherT<OM>::C0);
+                           smoother.smooth(passes);
+                         });
+                       }});
+#endif
+    }
+    {
+      std::vector<double> best(timed.size(), 1e300);
+      for(unsigned r = 0; r < repeats; ++r)
+        for(std::size_t i = 0; i < timed.size(); ++i) best[i] = std::min(best[i], timed[i].once());
+      const std::string load = one_minute_load();
+      for(std::size_t i = 0; i < timed.size(); ++i)
+      {
+        rows.push_back({timed[i].name, best[i], load, repeats});
+        report_row();
+      }
+    }
     std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
     for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
       std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
     std::cout << std::endl;
-#ifdef CGAL_LINKED_WITH_TBB
-    run("TD, quality check, 2 threads", repeats, on_copy([&](Mesh& m) { run_td(m, 2, passes); }));
-#endif
     // Set-up of a call: a call with 0 passes (working copy, reference normals, colouring, write-back).
     td_setup = 1e300;
     for(unsigned r = 0; r < repeats; ++r)
@@ -536,48 +596,13 @@ int main(int argc, char** argv)
           SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE).number_of_iterations(passes));
         }));
     td_surface = rows.back().seconds;
-    if(!only_td)
-    {
-      run("Laplacian (this package), 1 thread", repeats, on_copy([&](Mesh& m) {
-            SMI::laplacian_smoothing(m, CGAL::parameters::number_of_iterations(passes));
-          }));
-      run("CGAL tangential_relaxation", repeats, on_copy([&](Mesh& m) {
-            PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(passes));
-          }));
-      run("CGAL angle_and_area_smoothing (defaults)", repeats, on_copy([&](Mesh& m) {
-            PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(passes));
-          }));
-#ifdef SMI_WITH_OPENMESH
-      run("OpenMesh JacobiLaplaceSmootherT (tangential, C0)", repeats, [&] {
-        using OM = OpenMesh::TriMesh_ArrayKernelT<>;
-        OM om;
-        std::vector<OM::VertexHandle> handles;
-        for(auto v : vertices(base))
-          handles.push_back(
-            om.add_vertex(OM::Point(float(base.point(v).x()), float(base.point(v).y()), float(base.point(v).z()))));
-        for(auto f : faces(base))
-        {
-          std::vector<OM::VertexHandle> c;
-          for(auto v : CGAL::vertices_around_face(halfedge(f, base), base)) c.push_back(handles[std::size_t(v)]);
-          om.add_face(c);
-        }
-        om.request_vertex_normals();
-        om.request_face_normals();
-        om.update_normals();
-        return seconds_of([&] {
-          OpenMesh::Smoother::JacobiLaplaceSmootherT<OM> smoother(om);
-          smoother.initialize(OpenMesh::Smoother::SmootherT<OM>::Tangential, OpenMesh::Smoother::SmootherT<OM>::C0);
-          smoother.smooth(passes);
-        });
-      });
-#endif
-    }
     std::cout << "load average at the end of the comparison: " << load_average() << "\n\n";
 
     std::ostringstream table;
     table << "Side by side: " << subdivisions << " Loop subdivisions, " << num_vertices(base) << " vertices, "
           << num_faces(base) << " faces, " << passes << " passes, each smoother on its own copy; seconds are the "
-          << "fastest of `runs` runs.\n\n"
+          << "fastest of `runs` runs, taken in rounds of one run of each smoother with several runs (the TD "
+             "projections run once, after them).\n\n"
           << "| smoother | seconds | runs | M vertex-iterations/s | ns per vertex-iteration | "
              "TD (1 thread) time / this time | load average (1 min) after |\n"
           << "|---|---:|---:|---:|---:|---:|---:|\n";
