@@ -451,12 +451,28 @@ int main(int argc, char** argv)
                 << " M vertex-iterations/s, peak " << format("%.1f", peak_resident_mib()) << " MiB, load average "
                 << load_average() << std::endl;
     };
-    // `once` prepares its own input (not timed) and returns the seconds of one run.
-    auto run = [&](const std::string& name, unsigned times, const std::function<double()>& once) {
-      double best = 1e300;
-      for(unsigned r = 0; r < times; ++r) best = std::min(best, once());
-      rows.push_back({name, best, one_minute_load(), times});
-      report_row();
+    // Times `smoothers` in `rounds` rounds, one run of each per round, and adds
+    // a row for each with its fastest run. Rounds rather than all runs of one
+    // smoother in a row: a slower stretch of the machine (this VM's speed
+    // drifts within minutes) then weighs on all of them alike rather than on
+    // those that happened to run in it, and the ratios between them are what
+    // the targets read. `once` prepares its own input (not timed) and returns
+    // the seconds of one run.
+    struct Timed
+    {
+      std::string name;
+      std::function<double()> once;
+    };
+    auto run = [&](const std::vector<Timed>& smoothers, unsigned rounds) {
+      std::vector<double> best(smoothers.size(), 1e300);
+      for(unsigned r = 0; r < rounds; ++r)
+        for(std::size_t i = 0; i < smoothers.size(); ++i) best[i] = std::min(best[i], smoothers[i].once());
+      const std::string load = one_minute_load();
+      for(std::size_t i = 0; i < smoothers.size(); ++i)
+      {
+        rows.push_back({smoothers[i].name, best[i], load, rounds});
+        report_row();
+      }
     };
     auto on_copy = [&](std::function<void(Mesh&)> smooth) -> std::function<double()> {
       return [&base, smooth] {
@@ -465,15 +481,7 @@ int main(int argc, char** argv)
       };
     };
 
-    // The smoothers timed `repeats` times run in rounds, one run of each per
-    // round, so that a slower stretch of the machine (this VM's speed drifts
-    // within minutes) weighs on all of them alike rather than on those that
-    // happened to run then: the ratios between them are what the targets read.
-    struct Timed
-    {
-      std::string name;
-      std::function<double()> once;
-    };
+    // The smoothers timed `repeats` times, in rounds (see run()).
     std::vector<Timed> timed;
     SMI::Improvement_report td_report;
     timed.push_back({"TD, quality check, 1 thread", on_copy([&](Mesh& m) {
@@ -519,17 +527,7 @@ int main(int argc, char** argv)
                        }});
 #endif
     }
-    {
-      std::vector<double> best(timed.size(), 1e300);
-      for(unsigned r = 0; r < repeats; ++r)
-        for(std::size_t i = 0; i < timed.size(); ++i) best[i] = std::min(best[i], timed[i].once());
-      const std::string load = one_minute_load();
-      for(std::size_t i = 0; i < timed.size(); ++i)
-      {
-        rows.push_back({timed[i].name, best[i], load, repeats});
-        report_row();
-      }
-    }
+    run(timed, repeats);
     std::cout << "    TD moves per pass (moved / refused of " << td_report.number_of_free_vertices << " free vertices):";
     for(std::size_t p = 0; p < td_report.moved_vertices_per_pass.size(); ++p)
       std::cout << " " << td_report.moved_vertices_per_pass[p] << "/" << td_report.rejected_moves_per_pass[p];
@@ -577,10 +575,11 @@ int main(int argc, char** argv)
               << std::endl;
     {
       SMI::Improvement_report jet_report;
-      run("TD + jet projection, 1 thread", 1, on_copy([&](Mesh& m) {
-            jet_report = SMI::trapezium_drawing(
-              m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(passes));
-          }));
+      run({{"TD + jet projection, 1 thread", on_copy([&](Mesh& m) {
+              jet_report = SMI::trapezium_drawing(
+                m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(passes));
+            })}},
+          1);
       td_jet = rows.back().seconds;
       jet_fallbacks = jet_report.number_of_projection_fallbacks;
     }
@@ -592,9 +591,10 @@ int main(int argc, char** argv)
     })();
     std::cout << "  TD + input-surface set-up of a call (0 passes, AABB tree included): " << format("%.3f", surface_setup)
               << " s" << std::endl;
-    run("TD + input-surface projection, 1 thread", 1, on_copy([&](Mesh& m) {
-          SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE).number_of_iterations(passes));
-        }));
+    run({{"TD + input-surface projection, 1 thread", on_copy([&](Mesh& m) {
+            SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::INPUT_SURFACE).number_of_iterations(passes));
+          })}},
+        1);
     td_surface = rows.back().seconds;
     std::cout << "load average at the end of the comparison: " << load_average() << "\n\n";
 
