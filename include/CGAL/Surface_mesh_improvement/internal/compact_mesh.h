@@ -217,12 +217,16 @@ public:
       if(stored) return stored[j];
       const std::array<std::uint8_t, 2> p = fan_places(j, fan_size);
       const unsigned at = (rotations >> (2 * j)) & 3u;
-      Local_corners c;
-      c[at] = 0;
-      c[at == 2 ? 0 : at + 1] = p[0];
-      c[at == 0 ? 2 : at - 1] = p[1];
-      c[3] = no_local_corner;
-      return c;
+      // The vertex (place 0) at corner `at`, p[0] after it, p[1] before it.
+      // Each corner is chosen in a register and the four are written at fixed
+      // indices, which the compiler joins into one store: written one by one
+      // at computed indices, the bytes were read back as one word before they
+      // had reached the cache (a store-forwarding stall of every face of every
+      // visit; issue 6).
+      const std::uint8_t c0 = at == 0 ? 0 : at == 1 ? p[1] : p[0];
+      const std::uint8_t c1 = at == 0 ? p[0] : at == 1 ? 0 : p[1];
+      const std::uint8_t c2 = at == 0 ? p[1] : at == 1 ? p[0] : 0;
+      return Local_corners{{c0, c1, c2, no_local_corner}};
     }
     // All of them: the stored ones, or those of the fan written to `buffer` (room for max_fan).
     const Local_corners* all(Local_corners* buffer) const
@@ -762,7 +766,8 @@ public:
   {
     const Index_span c = corners_of(f);
     Vec3 n;
-    for(std::size_t i = 0; i < c.size(); ++i) n += cross(point(c[i]), point(c[(i + 1) % c.size()]));
+    // (No `%` for the next corner: a division per corner, in a loop over every face.)
+    for(std::size_t i = 0; i < c.size(); ++i) n += cross(point(c[i]), point(c[i + 1 == c.size() ? 0 : i + 1]));
     return n;
   }
   std::size_t number_of_vertex_indices() const { return points_.size(); }
@@ -1023,21 +1028,24 @@ private:
       r.star.values.push_back(f);
       // The face's corners as places in the patch (0: v itself, 1 + k: ring[k]),
       // in the order of corners_of(f).
-      Local_corners lc;
-      lc.fill(no_local_corner);
+      // Built in a word, byte i for corner i, and written out once (see Star_places::operator[]).
+      std::uint32_t lc_word = 0xFFFFFFFFu;
       const Index_span c = corners_of(f);
-      local = local && c.size() <= lc.size();
+      local = local && c.size() <= 4;
       // Around the face from v, so that the ring is in link order.
-      const std::size_t from = std::size_t(std::find(c.begin(), c.end(), self) - c.begin()) % c.size();
-      for(std::size_t t = 0; t < c.size(); ++t)
+      // The corner indices wrap around by comparison, not by `%`: a division
+      // (tens of cycles) per use, a dozen uses per face, the walks of every vertex.
+      const std::size_t d = c.size();
+      std::size_t from = std::size_t(std::find(c.begin(), c.end(), self) - c.begin());
+      if(from == d) from = 0;
+      for(std::size_t t = 0, i = from; t < d; ++t, i = i + 1 == d ? 0 : i + 1)
       {
-        const std::size_t i = (from + t) % c.size();
         const std::uint32_t w = c[i];
         std::size_t place = 0;
         if(w != self)
         {
           // w is an edge neighbour when it comes just before or after v around f.
-          const bool edge = c[(i + 1) % c.size()] == self || c[(i + c.size() - 1) % c.size()] == self;
+          const bool edge = c[i + 1 == d ? 0 : i + 1] == self || c[i == 0 ? d - 1 : i - 1] == self;
           const auto known = std::find(r.ring.values.begin() + first, r.ring.values.end(), w);
           place = std::size_t(known - r.ring.values.begin()) - first + 1;
           if(known == r.ring.values.end())
@@ -1051,10 +1059,11 @@ private:
           }
         }
         if(place >= no_local_corner) local = false;
-        if(i < lc.size() && local) lc[i] = std::uint8_t(place);
+        if(i < 4 && local) lc_word = (lc_word & ~(0xFFu << (8 * i))) | (std::uint32_t(place) << (8 * i));
       }
       const std::size_t j = places.size();
-      places.push_back(lc);
+      places.push_back(Local_corners{{std::uint8_t(lc_word), std::uint8_t(lc_word >> 8), std::uint8_t(lc_word >> 16),
+                                      std::uint8_t(lc_word >> 24)}});
       fan = fan && c.size() == 3 && j < max_fan;
       if(fan) rotations |= std::uint32_t(from) << (2 * j);
     }
