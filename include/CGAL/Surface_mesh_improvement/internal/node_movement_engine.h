@@ -506,35 +506,44 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // `after` receives the new qualities of the star faces when it passes.
   // `patch` holds the positions of the vertex's patch (see Compact_mesh::patch_point)
   // with the candidate at place 0, or is null to read them from the working copy.
+  // `worst` is the star entry of the (first) face of least quality before the
+  // move: a refused candidate most often fails there, so it is measured first,
+  // and a refusal then usually costs one face instead of half the star (issue 6:
+  // about two visits in five are refused). The decision does not depend on the
+  // order; the sums of the relaxed rule are taken in star order, as before.
   auto passes_quality_check = [&](std::uint32_t slot, const Index_span& star, const Vec3* patch,
-                                  const typename Compact::Local_corners* places, Move_decision& decision, double* after) {
+                                  const typename Compact::Local_corners* places, std::size_t worst,
+                                  Move_decision& decision, double* after) {
     decision.new_min_quality = HUGE_VAL;
-    double old_sum = 0, new_sum = 0;
     // A star holding a non-positive face follows the strict rule whatever the
     // acceptance (issue 10): its worst face must rise, else the move is refused
     // and the untangling centroid gets its turn. Letting the mean rise instead
     // left folds in place (seen: 4 of 25 inverted faces left on a folded grid).
     const bool strict = settings.acceptance == Acceptance::STRICT || decision.old_min_quality <= 0;
     const double floor = strict ? decision.old_min_quality : (std::min)(decision.old_min_quality, relaxed_quality_floor);
-    for(std::size_t j = 0; j < star.size(); ++j)
-    {
+    // Measures face j of the star at the candidate; false when it fails.
+    const auto face_passes = [&](std::size_t j) {
       const std::uint32_t f = star[j];
-      double q;
-      if(patch)
-        q = Compact::patch_face_quality(patch, places[j], reference[f]);
-      else
-        q = cm.star_face_quality(slot, j, reference[f]);
+      const double q = patch ? Compact::patch_face_quality(patch, places[j], reference[f])
+                             : cm.star_face_quality(slot, j, reference[f]);
       after[j] = q;
       const double old_q = quality[f];
-      old_sum += old_q;
-      new_sum += q;
       decision.new_min_quality = (std::min)(decision.new_min_quality, q);
-      // The first face that fails settles it.
       // A positive face never becomes non-positive, nor numerically flat.
       if(old_q > 0 && !(q > (std::min)(old_q, positive_quality_margin))) return false;
-      if(strict ? !(q > floor) : !(q >= floor)) return false;
+      return strict ? q > floor : q >= floor;
+    };
+    if(!face_passes(worst)) return false;
+    for(std::size_t j = 0; j < star.size(); ++j)
+      if(j != worst && !face_passes(j)) return false;
+    if(strict) return true;
+    double old_sum = 0, new_sum = 0;
+    for(std::size_t j = 0; j < star.size(); ++j)
+    {
+      old_sum += quality[star[j]];
+      new_sum += after[j];
     }
-    return strict || new_sum > old_sum;
+    return new_sum > old_sum;
   };
 
   // Visits one free vertex; returns +1 when it moved, -1 when it was refused, 0 otherwise.
@@ -576,11 +585,20 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     if(!is_finite(decision.candidate) || decision.candidate == decision.old_position) return 0;
 
     const Index_span star = cm.star(slot);
+    std::size_t worst = 0; // the star entry of the least quality (see passes_quality_check)
     if(settings.use_safety_constraints)
     {
       if(star.size() == 0) return 0;
       decision.old_min_quality = HUGE_VAL;
-      for(std::uint32_t f : star) decision.old_min_quality = (std::min)(decision.old_min_quality, quality[f]);
+      double least = HUGE_VAL;
+      for(std::size_t j = 0; j < star.size(); ++j)
+      {
+        const double q = quality[star[j]];
+        const bool lower = q < least; // a select: which face is the worst is as good as random
+        least = lower ? q : least;
+        worst = lower ? j : worst;
+      }
+      decision.old_min_quality = least;
     }
     // Scratch on the stack for the usual patch (ring and star of at most 32):
     // the positions of the patch, read once, and the star's new qualities.
@@ -613,7 +631,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           ++bounded;
           continue;
         }
-        if(!settings.use_safety_constraints || passes_quality_check(slot, star, patch, places, decision, after))
+        if(!settings.use_safety_constraints || passes_quality_check(slot, star, patch, places, worst, decision, after))
         {
           decision.candidate = tried;
           decision.accepted = true;
@@ -647,7 +665,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         if(patch) patch[0] = tried;
         if(((bound_deviation || bound_normals) && !within_bounds(slot)) || !keeps_creases(slot)) break;
         Move_decision d = kept_decision;
-        if(!passes_quality_check(slot, star, patch, places, d, trial)) break;
+        if(!passes_quality_check(slot, star, patch, places, worst, d, trial)) break;
         double sum = 0;
         for(std::size_t j = 0; j < star.size(); ++j) sum += trial[j];
         if(!(sum > best_sum)) break;
