@@ -72,6 +72,11 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   // block after block, so that it does not depend on the thread count.
   // (Face indices that are no face have no corners: zero area.)
   Large_array<Normal>& unit = result.normal_of_face;
+  // Per face: whether it is sound (below). Its first half, not degenerate
+  // along its own normal, is settled here, while its corners are at hand:
+  // read again face by face further down, they were cache misses of their
+  // own on a large mesh (issue 6).
+  Large_array<char> sound(face_count, 0);
   constexpr std::size_t block = 4096;
   Large_array<Vec3> block_area((face_count + block - 1) / block);
   for_each_index(block_area.size(), parallel, 1, [&](std::size_t b) {
@@ -81,6 +86,8 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
       const Vec3 area = cm.vector_area_of(std::uint32_t(i));
       unit[i] = stored(normalized(area));
       sum += area;
+      const Vec3 n = unit[i];
+      sound[i] = n != Vec3() && cm.signed_quality_of(std::uint32_t(i), n) >= sound_face_min_quality;
     }
     block_area[b] = sum;
   });
@@ -120,11 +127,10 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   // Face by face, on all TBB threads when `parallel`: each writes its own flag.
   using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
   const Blocked_walk<typename boost::graph_traits<PolygonMesh>::face_iterator> face_walk(faces(pmesh));
-  Large_array<char> sound(face_count, 0);
   face_walk.for_each(parallel, [&](face_descriptor f) {
     const std::uint32_t i = std::uint32_t(get(fim, f));
+    if(!sound[i]) return; // degenerate, or turned over, along its own normal
     const Vec3 n = unit[i];
-    if(n == Vec3() || cm.signed_quality_of(i, n) < sound_face_min_quality) return;
     Vec3 neighbours;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
       if(!is_border(opposite(h, pmesh), pmesh))
