@@ -391,32 +391,36 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       cm.release_face_corners();
   }
 
-  // The visiting order, which gives the free vertices new slots. Built before
-  // the per-face and per-vertex state of the passes, so that its scratch is
-  // not part of the peak memory of the call.
-  const Visit_schedule schedule = make_visit_schedule(
-    cm, beyond_ring, std::move(tiles), [&](const Large_array<std::uint32_t>& order) { reorder_rows(creases_of, order); },
-    settings.parallel);
-  // On that path, every quality_block-th slot, how many faces the rows before
-  // it list first (see renumber_star_faces()): the quality cache below then
-  // knows which faces a row lists first from their numbers alone.
+  // On the path where the face records are gone, the star faces are numbered
+  // in the visiting order (by the first star that lists them), so that the
+  // reference normals and qualities of a tile are neighbours in memory: by the
+  // mesh's face indices, each was a cache miss of its own on a large mesh
+  // (issue 6). `numbered_before` then receives, every quality_block-th slot,
+  // how many faces the rows before it list first (see renumber_star_faces()):
+  // the quality cache below knows which faces a row lists first from their
+  // numbers alone.
   // (1024 rather than more: the first measure runs block by block on the
   // threads, and a small mesh needs enough blocks to share them evenly.)
   constexpr std::size_t quality_block = 1024;
   Large_array<std::uint32_t> numbered_before;
-  if(cm.face_corners_released())
-  {
-    // The faces numbered in the visiting order (by the first star that lists
-    // them), so that the reference normals and qualities of a tile are
-    // neighbours in memory: by the mesh's face indices, each was a cache miss
-    // of its own on a large mesh (issue 6).
+  const auto number_star_faces = [&]() {
+    if(!cm.face_corners_released()) return;
     const Large_array<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before, quality_block);
     Large_array<Vec3f> renumbered(cm.number_of_face_indices());
     for_each_index(new_number.size(), settings.parallel, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];
     });
     reference.swap(renumbered);
-  }
+  };
+  // The visiting order, which gives the free vertices new slots. Built before
+  // the per-face and per-vertex state of the passes, so that its scratch is
+  // not part of the peak memory of the call. The numbering needs the new
+  // slots, and runs beside the colour classes of the schedule: it is a scan
+  // on one thread (issue 6: at 12,977 vertices on 2 threads, about a tenth
+  // of the set-up).
+  const Visit_schedule schedule = make_visit_schedule(
+    cm, beyond_ring, std::move(tiles), [&](const Large_array<std::uint32_t>& order) { reorder_rows(creases_of, order); },
+    settings.parallel, number_star_faces);
 
   // The signed quality of every star face, kept up to date as vertices move:
   // a visit then only measures its star at the candidate position.

@@ -157,9 +157,18 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
 // is called for the caller's own per-slot data, new slot i being old slot
 // order[i]. Deterministic: it depends on the records of `cm` only, not on
 // `parallel` (whether the steps that allow it run on all TBB threads).
-template <class Compact, class Reorder>
+// `beside()`, if given, runs once the records have their new slots, at the
+// same time as the colour classes (with `parallel`): a caller's step that
+// needs the new slots but neither the classes nor the ring rows, which the
+// classes read (the engine numbers the star faces there: a sequential scan
+// that would otherwise hold up the other threads; issue 6).
+struct No_step_beside
+{
+  void operator()() const {}
+};
+template <class Compact, class Reorder, class Beside = No_step_beside>
 Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart, Visit_tiles grown_tiles,
-                                   const Reorder& reorder, bool parallel = false)
+                                   const Reorder& reorder, bool parallel = false, const Beside& beside = Beside())
 {
   const std::size_t n = cm.number_of_free_vertices();
   const auto for_each_free_neighbour = [&](std::size_t slot, auto&& body) {
@@ -228,23 +237,26 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   schedule.colour.assign(n, 0);
   Large_array<std::uint16_t>& classes_of_tile = schedule.classes_of_tile;
   classes_of_tile.assign(schedule.number_of_tiles(), 0);
-  for_each_index(schedule.number_of_tiles(), parallel, 1, [&](std::size_t t) {
-    const std::uint32_t first = schedule.tile_start[t];
-    boost::container::small_vector<char, 32> used;
-    std::size_t classes = 1;
-    for(std::uint32_t slot = first; slot != schedule.tile_start[t + 1]; ++slot)
-    {
-      used.assign(classes + 1, 0);
-      for_each_free_neighbour(slot, [&](std::uint32_t other) {
-        if(other >= first && other < slot) used[schedule.colour[other]] = 1;
-      });
-      std::size_t c = 0;
-      while(used[c]) ++c;
-      schedule.colour[slot] = std::uint16_t(c);
-      classes = (std::max)(classes, c + 1);
-    }
-    classes_of_tile[t] = std::uint16_t(classes);
-  });
+  const auto colour_classes = [&]() {
+    for_each_index(schedule.number_of_tiles(), parallel, 1, [&](std::size_t t) {
+      const std::uint32_t first = schedule.tile_start[t];
+      boost::container::small_vector<char, 32> used;
+      std::size_t classes = 1;
+      for(std::uint32_t slot = first; slot != schedule.tile_start[t + 1]; ++slot)
+      {
+        used.assign(classes + 1, 0);
+        for_each_free_neighbour(slot, [&](std::uint32_t other) {
+          if(other >= first && other < slot) used[schedule.colour[other]] = 1;
+        });
+        std::size_t c = 0;
+        while(used[c]) ++c;
+        schedule.colour[slot] = std::uint16_t(c);
+        classes = (std::max)(classes, c + 1);
+      }
+      classes_of_tile[t] = std::uint16_t(classes);
+    });
+  };
+  run_both(parallel, colour_classes, beside);
   schedule.classes = 0;
   for(std::uint16_t c : classes_of_tile) schedule.classes = (std::max)(schedule.classes, std::size_t(c));
   return schedule;
