@@ -1034,33 +1034,46 @@ private:
       local = local && c.size() <= 4;
       // Around the face from v, so that the ring is in link order.
       // The corner indices wrap around by comparison, not by `%`: a division
-      // (tens of cycles) per use, a dozen uses per face, the walks of every vertex.
-      const std::size_t d = c.size();
-      std::size_t from = std::size_t(std::find(c.begin(), c.end(), self) - c.begin());
-      if(from == d) from = 0;
-      for(std::size_t t = 0, i = from; t < d; ++t, i = i + 1 == d ? 0 : i + 1)
-      {
-        const std::uint32_t w = c[i];
-        std::size_t place = 0;
-        if(w != self)
+      // (tens of cycles) per use, a dozen uses per face, the walks of every
+      // vertex. A triangle takes the same steps with its degree known at
+      // compile time, unrolled (issue 6: the walks of a triangle mesh).
+      std::size_t from = 0;
+      const auto walk_corners = [&](auto degree) {
+        const std::size_t d = decltype(degree)::value != 0 ? std::size_t(decltype(degree)::value) : c.size();
+        from = 0;
+        while(from != d && c[from] != self) ++from;
+        if(from == d) from = 0;
+        for(std::size_t t = 0, i = from; t < d; ++t, i = i + 1 == d ? 0 : i + 1)
         {
-          // w is an edge neighbour when it comes just before or after v around f.
-          const bool edge = c[i + 1 == d ? 0 : i + 1] == self || c[i == 0 ? d - 1 : i - 1] == self;
-          const auto known = std::find(r.ring.values.begin() + first, r.ring.values.end(), w);
-          place = std::size_t(known - r.ring.values.begin()) - first + 1;
-          if(known == r.ring.values.end())
+          const std::uint32_t w = c[i];
+          std::size_t place = 0;
+          if(w != self)
           {
-            r.ring.values.push_back(w);
-            r.push_joined(edge);
+            // w is an edge neighbour when it comes just before or after v around f.
+            const bool edge = c[i + 1 == d ? 0 : i + 1] == self || c[i == 0 ? d - 1 : i - 1] == self;
+            // Its place: where the ring so far holds it (a short loop, inlined).
+            std::size_t k = first;
+            const std::size_t ring_end = r.ring.values.size();
+            while(k != ring_end && r.ring.values[k] != w) ++k;
+            place = k - first + 1;
+            if(k == ring_end)
+            {
+              r.ring.values.push_back(w);
+              r.push_joined(edge);
+            }
+            else if(edge) // a diagonal of one quad can be an edge of another face
+            {
+              if(!r.joined_by_edge.empty()) r.joined_by_edge[k] = 1;
+            }
           }
-          else if(edge) // a diagonal of one quad can be an edge of another face
-          {
-            if(!r.joined_by_edge.empty()) r.joined_by_edge[std::size_t(known - r.ring.values.begin())] = 1;
-          }
+          if(place >= no_local_corner) local = false;
+          if(i < 4 && local) lc_word = (lc_word & ~(0xFFu << (8 * i))) | (std::uint32_t(place) << (8 * i));
         }
-        if(place >= no_local_corner) local = false;
-        if(i < 4 && local) lc_word = (lc_word & ~(0xFFu << (8 * i))) | (std::uint32_t(place) << (8 * i));
-      }
+      };
+      if(c.size() == 3)
+        walk_corners(std::integral_constant<std::size_t, 3>());
+      else
+        walk_corners(std::integral_constant<std::size_t, 0>());
       const std::size_t j = places.size();
       places.push_back(Local_corners{{std::uint8_t(lc_word), std::uint8_t(lc_word >> 8), std::uint8_t(lc_word >> 16),
                                       std::uint8_t(lc_word >> 24)}});
