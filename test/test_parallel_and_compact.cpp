@@ -98,6 +98,47 @@ TEST(CompactEngine, SameResultAsAPlainWalkOverTheFaceGraph)
   EXPECT_EQ(positions(m), positions(plain));
 }
 
+// The TD rule answers from the positions of a vertex's patch (the engine's
+// path with the quality check, see Has_patch_rule) with the candidate it gives
+// by slot through the mesh, to the bit, also with its options of issue 10.
+TEST(CompactEngine, TrapeziumRuleFromThePatchGivesTheRuleBySlot)
+{
+  Mesh m;
+  SMI::make_height_field_grid(16, SMI::cubic_surface_height, 0.24, 7, m);
+  using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
+                                              decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
+  Compact cm(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m));
+  for(auto v : vertices(m))
+    if(!m.is_border(v)) cm.add_free_vertex(v);
+  const auto reference =
+    SMI::internal::compute_reference_normals_of_copy<SMI::internal::Vec3f>(m, cm, get(CGAL::face_index, m)).normal_of_face;
+  cm.set_reference_normals(&reference); // for the blend's tangent plane
+  static_assert(SMI::internal::Has_patch_rule<SMI::internal::Trapezium_rule, Compact>::value,
+                "the engine hands TD the patch's positions");
+  for(const auto& [partners, blend] : {std::pair<unsigned, double>{1, 0.}, {2, 0.}, {1, 0.3}})
+  {
+    SMI::internal::Trapezium_rule td;
+    td.widest_partners = partners;
+    td.centroid_blend = blend;
+    std::size_t compared = 0;
+    for(std::size_t slot = 0; slot < cm.number_of_free_vertices(); ++slot)
+    {
+      Compact::Patch_room room;
+      const SMI::internal::Vec3* patch = cm.read_patch(slot, room);
+      ASSERT_NE(patch, nullptr);
+      SMI::internal::Vec3 by_slot, from_patch;
+      const bool a = td.at_slot(slot, cm, by_slot), b = td.at_patch(slot, cm, patch, from_patch);
+      ASSERT_EQ(a, b) << "slot " << slot;
+      if(!a) continue;
+      EXPECT_EQ(by_slot.x, from_patch.x);
+      EXPECT_EQ(by_slot.y, from_patch.y);
+      EXPECT_EQ(by_slot.z, from_patch.z);
+      ++compared;
+    }
+    EXPECT_EQ(compared, cm.number_of_free_vertices()) << "every interior vertex of the grid has a candidate";
+  }
+}
+
 // On a Surface_mesh of double points with its own maps the engine moves the
 // mesh's points in place (no working copy of them); elsewhere it works on a
 // copy. Both give the same positions, with removed vertices in the index range

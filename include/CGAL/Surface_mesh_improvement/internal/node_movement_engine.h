@@ -132,6 +132,23 @@ struct Has_slot_rule<Rule, Compact,
 {
 };
 
+// Whether a position rule also answers from the positions of the patch of a
+// free vertex, with `rule.at_patch(slot, mesh, patch, candidate)` (`patch` as
+// Compact_mesh::read_patch() gives it: the vertex, then its ring), as it would
+// by slot: the engine reads the patch for the quality check anyway, and the
+// rule then does not read the same positions through the mesh again.
+template <class Rule, class Compact, class = void>
+struct Has_patch_rule : std::false_type
+{
+};
+template <class Rule, class Compact>
+struct Has_patch_rule<Rule, Compact,
+                      std::void_t<decltype(std::declval<const Rule&>().at_patch(
+                        std::size_t(0), std::declval<const Compact&>(), std::declval<const Vec3*>(),
+                        std::declval<Vec3&>()))>> : std::true_type
+{
+};
+
 // Whether a position rule reads the corners of faces (the Mesh_access API's
 // corners() and vector_area(), or star_normal() without reference normals).
 // A rule that states `static constexpr bool reads_face_corners = false` reads
@@ -172,7 +189,8 @@ struct Reads_face_corners<Rule, std::void_t<decltype(Rule::reads_face_corners)>>
 // A position rule is a callable, safe to call concurrently,
 //   bool rule(vertex_descriptor v, const Compact_mesh<...>& mesh, Vec3& candidate)
 // returning false when it has no candidate for `v` (a rule that also offers
-// `rule.at_slot(slot, mesh, candidate)` is called that way, see Has_slot_rule).
+// `rule.at_slot(slot, mesh, candidate)` is called that way, see Has_slot_rule,
+// and one that also offers `rule.at_patch(...)` gets the patch's positions, see Has_patch_rule).
 // Its answer may depend on the working positions of `v` and of its ring only
 // (and on data fixed for the call): the engine relies on that to skip a vertex
 // whose last visit moved nothing and whose ring has not moved since, as the
@@ -567,6 +585,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       else
         (void)p;
     };
+    // The positions of the patch, read once for the rule (see Has_patch_rule) and the quality check.
+    typename Compact::Patch_room patch_room;
+    Vec3* patch =
+      settings.use_safety_constraints && cm.has_star_places(slot) ? cm.read_patch(slot, patch_room) : nullptr;
     if(cm.on_curve(slot))
     {
       // TD in one dimension: parallel to the chord of the two curve neighbours,
@@ -580,7 +602,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     else
     {
       bool has_candidate;
-      if constexpr(Has_slot_rule<PositionRule, Compact>::value)
+      if constexpr(Has_patch_rule<PositionRule, Compact>::value && Has_slot_rule<PositionRule, Compact>::value)
+        has_candidate = patch ? rule.at_patch(slot, cm, patch, decision.candidate)
+                              : rule.at_slot(slot, cm, decision.candidate);
+      else if constexpr(Has_slot_rule<PositionRule, Compact>::value)
         has_candidate = rule.at_slot(slot, cm, decision.candidate);
       else
         has_candidate = rule(v, cm, decision.candidate);
@@ -604,15 +629,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       }
       decision.old_min_quality = least;
     }
-    // Scratch on the stack for the usual patch (ring and star of at most 32):
-    // the positions of the patch, read once, and the star's new qualities.
+    // Scratch on the stack for the star's new qualities (a star of at most 32, as the patch).
     using Quality_scratch = boost::container::small_vector<double, Compact::Patch_room::capacity>;
     Quality_scratch after_buffer;
     after_buffer.resize(star.size(), boost::container::default_init); // uninitialised, on the stack up to 32
     double* after = after_buffer.data();
-    typename Compact::Patch_room patch_room;
-    Vec3* patch =
-      settings.use_safety_constraints && cm.has_star_places(slot) ? cm.read_patch(slot, patch_room) : nullptr;
     // The star faces' corners as places in the patch, read (or, for a fan, worked out) once per visit.
     typename Compact::Local_corners fan_places[Compact::max_fan];
     const typename Compact::Local_corners* places = patch ? cm.star_places(slot).all(fan_places) : nullptr;

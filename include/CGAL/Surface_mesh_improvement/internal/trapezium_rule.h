@@ -212,8 +212,29 @@ struct Trapezium_rule
       std::size_t size() const { return ring.size(); }
       Vec3 operator[](std::size_t i) const { return mesh.point(ring[i]); }
     };
-    const Vec3 p0 = mesh.point(mesh.free_index(slot));
-    if(!trapezium_position(p0, Ring_points{mesh, mesh.ring(slot)}, candidate, widest_partners)) return false;
+    return from_ring(slot, mesh, mesh.point(mesh.free_index(slot)), Ring_points{mesh, mesh.ring(slot)}, candidate);
+  }
+
+  // The same, from the positions of the vertex's patch, `patch[0]` the vertex
+  // and `patch[1 + k]` its k-th ring vertex (see Has_patch_rule in the engine).
+  template <class Compact>
+  bool at_patch(std::size_t slot, const Compact& mesh, const Vec3* patch, Vec3& candidate) const
+  {
+    struct Patch_ring
+    {
+      const Vec3* ring;
+      std::size_t n;
+      std::size_t size() const { return n; }
+      const Vec3& operator[](std::size_t i) const { return ring[i]; }
+    };
+    return from_ring(slot, mesh, patch[0], Patch_ring{patch + 1, mesh.ring(slot).size()}, candidate);
+  }
+
+private:
+  template <class Compact, class PointRange>
+  bool from_ring(std::size_t slot, const Compact& mesh, const Vec3& p0, const PointRange& ring, Vec3& candidate) const
+  {
+    if(!trapezium_position(p0, ring, candidate, widest_partners)) return false;
     if(centroid_blend > 0)
     {
       // In the star's tangent plane, as the engine's centroid fallback takes it.
