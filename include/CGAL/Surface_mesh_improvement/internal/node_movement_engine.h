@@ -136,7 +136,9 @@ struct Has_slot_rule<Rule, Compact,
 // free vertex, with `rule.at_patch(slot, mesh, patch, candidate)` (`patch` as
 // Compact_mesh::read_patch() gives it: the vertex, then its ring), as it would
 // by slot: the engine reads the patch for the quality check anyway, and the
-// rule then does not read the same positions through the mesh again.
+// rule then does not read the same positions through the mesh again. Only
+// for a rule that also answers by slot (see Has_slot_rule), which the engine
+// calls where it reads no patch (the check off, or a ring too large).
 template <class Rule, class Compact, class = void>
 struct Has_patch_rule : std::false_type
 {
@@ -618,7 +620,6 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     if(settings.use_safety_constraints)
     {
       if(star.size() == 0) return 0;
-      decision.old_min_quality = HUGE_VAL;
       double least = HUGE_VAL;
       for(std::size_t j = 0; j < star.size(); ++j)
       {
