@@ -150,6 +150,12 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
   return result;
 }
 
+// The default of make_visit_schedule()'s `beside`: no step.
+struct No_step_beside
+{
+  void operator()() const {}
+};
+
 // Builds the schedule of the free vertices of `cm` from `grown`, the tiles
 // grow_visit_tiles() gave for the same records and `also_apart`, and gives
 // the vertices their new slots (see Visit_schedule): `cm`'s records and
@@ -162,10 +168,6 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
 // needs the new slots but neither the classes nor the ring rows, which the
 // classes read (the engine numbers the star faces there: a sequential scan
 // that would otherwise hold up the other threads; issue 6).
-struct No_step_beside
-{
-  void operator()() const {}
-};
 template <class Compact, class Reorder, class Beside = No_step_beside>
 Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart, Visit_tiles grown_tiles,
                                    const Reorder& reorder, bool parallel = false, const Beside& beside = Beside())
