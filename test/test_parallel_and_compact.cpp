@@ -139,6 +139,62 @@ TEST(CompactEngine, TrapeziumRuleFromThePatchGivesTheRuleBySlot)
   }
 }
 
+// The engine visits four TD vertices of a class at once where it can (closed
+// fans of triangles of one valence; see trapezium_fan_batch.h): the same
+// positions, counts and qualities as one by one, to the bit, on meshes of
+// several valences, with a border, and with inverted faces (whose vertices
+// the batch hands back to the one-by-one visit), on 1 and 2 threads.
+TEST(CompactEngine, FanBatchesGiveTheOneByOneVisits)
+{
+  if(!SMI::internal::fan_batches_available()) GTEST_SKIP() << "no AVX2 on this processor or in this build";
+  Mesh sphere, grid, folded, devil;
+  SMI::make_jittered_sphere(4, 1, 0.6, 5, sphere);                        // valences 5 and 6
+  SMI::make_height_field_grid(30, SMI::cubic_surface_height, 0.24, 3, grid); // a border
+  SMI::make_height_field_grid(30, SMI::cubic_surface_height, 0.45, 8, folded);
+  std::vector<const Mesh*> meshes{&sphere, &grid, &folded};
+  if(load_optional_mesh("mannequin-devil.off", devil)) meshes.push_back(&devil);
+  // The folded grid starts with inverted faces.
+  EXPECT_LT(quality_along(folded, reference_normals(folded)).min, 0.);
+  for(const Mesh* base : meshes)
+  {
+    using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, *base)),
+                                                decltype(get(CGAL::vertex_index, *base)),
+                                                decltype(get(CGAL::face_index, *base))>;
+    {
+      // Most free vertices can be batched.
+      Compact cm(*base, get(CGAL::vertex_point, *base), get(CGAL::vertex_index, *base), get(CGAL::face_index, *base));
+      for(auto v : vertices(*base))
+        if(!base->is_border(v)) cm.add_free_vertex(v);
+      std::size_t batchable = 0;
+      for(std::size_t slot = 0; slot < cm.number_of_free_vertices(); ++slot)
+        batchable += SMI::internal::fan_batch_valence(cm, slot) != 0;
+      EXPECT_GT(batchable, 3 * cm.number_of_free_vertices() / 4);
+    }
+    for(bool parallel : {false, true})
+    {
+      Mesh together = *base, one_by_one = *base;
+      SMI::internal::Engine_settings settings;
+      settings.number_of_iterations = 4;
+      settings.parallel = parallel;
+      const auto run = [&](Mesh& m) {
+        return SMI::internal::move_nodes(vertices(m), m, get(CGAL::vertex_point, m),
+                                         CGAL::Constant_property_map<vertex_descriptor, bool>(false),
+                                         CGAL::Constant_property_map<Mesh::Edge_index, bool>(false),
+                                         get(CGAL::vertex_index, m), get(CGAL::face_index, m), Epick(),
+                                         SMI::internal::Trapezium_rule(), settings);
+      };
+      const auto batched = run(together);
+      settings.batch_fan_visits = false;
+      const auto single = run(one_by_one);
+      EXPECT_EQ(positions(together), positions(one_by_one)) << num_vertices(*base) << " vertices";
+      EXPECT_EQ(batched.moved_vertices_per_pass, single.moved_vertices_per_pass);
+      EXPECT_EQ(batched.rejected_moves_per_pass, single.rejected_moves_per_pass);
+      EXPECT_EQ(batched.mean_star_quality, single.mean_star_quality);
+      EXPECT_GT(batched.moved_vertices_per_pass.front(), 0u);
+    }
+  }
+}
+
 // On a Surface_mesh of double points with its own maps the engine moves the
 // mesh's points in place (no working copy of them); elsewhere it works on a
 // copy. Both give the same positions, with removed vertices in the index range

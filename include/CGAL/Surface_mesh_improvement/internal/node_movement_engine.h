@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
 #include <CGAL/Surface_mesh_improvement/internal/large_array.h>
 #include <CGAL/Surface_mesh_improvement/internal/surface_distance.h>
+#include <CGAL/Surface_mesh_improvement/internal/trapezium_fan_batch.h>
 #include <CGAL/Surface_mesh_improvement/parameters.h>
 #include <CGAL/Surface_mesh_improvement/internal/reference_normals.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
@@ -64,6 +65,9 @@ struct Engine_settings
   // same direction are tried, and each is kept while it passes the check and
   // raises the mean quality of the star further.
   unsigned int step_extensions = 0;
+  // Four TD visits at once where they can be (see trapezium_fan_batch.h):
+  // the same result as one by one, which a test checks with this off.
+  bool batch_fan_visits = true;
 };
 
 // The smallest quality RELAXED acceptance may bring a star down to.
@@ -751,17 +755,20 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     }
   };
 
-  // `now` is the class sweep of the visit.
-  auto visit = [&](std::uint32_t slot, std::uint32_t now, std::size_t& halved, std::size_t& bounded) -> int {
-    if(!may_skip) return decide(slot, halved, bounded);
+  // Whether the visit of `slot` would decide what its last one did (see
+  // Settled); if so, gives that outcome and counts its refusals by the bounds.
+  auto settled_outcome = [&](std::uint32_t slot, std::size_t& bounded, int& outcome) {
+    if(!may_skip) return false;
+    const Settled& state = settled[slot];
+    if(state.since == 0 || ring_moved_since(slot, state.since)) return false;
+    bounded += state.bounded;
+    outcome = state.outcome;
+    return true;
+  };
+  // Keeps what the visit of `slot` in class sweep `now` decided, for the next ones.
+  auto note_outcome = [&](std::uint32_t slot, std::uint32_t now, int outcome, std::size_t bounded_in_visit) {
+    if(!may_skip) return;
     Settled& state = settled[slot];
-    if(state.since != 0 && !ring_moved_since(slot, state.since))
-    {
-      bounded += state.bounded;
-      return state.outcome;
-    }
-    const std::size_t bounded_before = bounded;
-    const int outcome = decide(slot, halved, bounded);
     if(outcome > 0)
     {
       moved_at[cm.free_index(slot)] = now;
@@ -771,9 +778,82 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     {
       state.since = now;
       state.outcome = std::int8_t(outcome);
-      state.bounded = std::uint16_t((std::min)(bounded - bounded_before, std::size_t(0xFFFF)));
+      state.bounded = std::uint16_t((std::min)(bounded_in_visit, std::size_t(0xFFFF)));
     }
+  };
+  // `now` is the class sweep of the visit.
+  auto visit = [&](std::uint32_t slot, std::uint32_t now, std::size_t& halved, std::size_t& bounded) -> int {
+    int outcome;
+    if(settled_outcome(slot, bounded, outcome)) return outcome;
+    const std::size_t bounded_before = bounded;
+    outcome = decide(slot, halved, bounded);
+    note_outcome(slot, now, outcome, bounded - bounded_before);
     return outcome;
+  };
+
+  // Batches of four TD visits (see trapezium_fan_batch.h) for what the default
+  // call of trapezium_drawing() asks: the paper's rule, the strict check, and
+  // no step control, bound, crease or observer. Each visit of a batch does
+  // what decide() would; a vertex whose star holds a non-positive face goes
+  // back to decide(), which may untangle it.
+  bool batches = false;
+  if constexpr(std::is_same<PositionRule, Trapezium_rule>::value && std::is_same<Observer, No_move_observer>::value)
+    batches = settings.batch_fan_visits && fan_batches_available() && rule.centroid_blend == 0 &&
+              rule.widest_partners == 1 && settings.use_safety_constraints &&
+              settings.acceptance == Acceptance::STRICT && settings.step_halvings == 0 &&
+              settings.step_extensions == 0 && !settings.centroid_fallback && !bound_deviation && !bound_normals &&
+              creases.empty();
+  // The vertices of one class sweep waiting for a batch, by valence.
+  struct Waiting_fans
+  {
+    std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_lanes];
+    std::uint8_t count[fan_batch_max_valence + 1] = {};
+  };
+  // Visits the batch of valence k of `waiting`, then counts and notes its outcomes.
+  const auto visit_batch = [&](Waiting_fans& waiting, std::size_t k, std::uint32_t now, std::size_t& m,
+                               std::size_t& x, std::size_t& h, std::size_t& b) {
+#ifdef CGAL_SMI_FAN_BATCH_AVX2
+    int outcome[fan_batch_lanes];
+    visit_trapezium_fans(cm, waiting.slot[k], k, reference.data(), quality.data(), outcome, positive_quality_margin);
+    for(std::size_t l = 0; l < fan_batch_lanes; ++l)
+    {
+      const std::uint32_t slot = waiting.slot[k][l];
+      int o = outcome[l];
+      if(o == FAN_VISIT_ONE_BY_ONE)
+      {
+        const std::size_t bounded_before = b;
+        o = decide(slot, h, b);
+        note_outcome(slot, now, o, b - bounded_before);
+      }
+      else
+      {
+        if(o > 0 && !Compact::works_in_place) moved_ever[slot] = 1;
+        note_outcome(slot, now, o, 0);
+      }
+      m += o > 0;
+      x += o < 0;
+    }
+#else
+    (void)waiting, (void)k, (void)now, (void)m, (void)x, (void)h, (void)b;
+#endif
+    waiting.count[k] = 0;
+  };
+  // The rest of a class sweep, fewer than a batch of each valence: one by one.
+  const auto visit_rest = [&](Waiting_fans& waiting, std::uint32_t now, std::size_t& m, std::size_t& x,
+                              std::size_t& h, std::size_t& b) {
+    for(std::size_t k = 0; k <= fan_batch_max_valence; ++k)
+    {
+      for(std::size_t l = 0; l < waiting.count[k]; ++l)
+      {
+        const std::uint32_t slot = waiting.slot[k][l];
+        const std::size_t bounded_before = b;
+        const int o = decide(slot, h, b);
+        note_outcome(slot, now, o, b - bounded_before);
+        m += o > 0;
+        x += o < 0;
+      }
+      waiting.count[k] = 0;
+    }
   };
 
   // Writes the moved vertices back through the point map; the others keep their exact points.
@@ -794,11 +874,48 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     std::size_t moved = 0, rejected = 0, visited = 0, visited_at_last_call = 0;
     // Tile t of the current round, class after class.
     auto run_tile = [&](std::size_t t, std::size_t& m, std::size_t& x, std::size_t& h, std::size_t& b) {
+      if(!batches)
+      {
+        schedule.for_each_in_tile(t, [&](std::uint32_t slot, std::uint16_t c) {
+          const int outcome = visit(slot, sweep + std::uint32_t(c) + 1, h, b);
+          m += outcome > 0;
+          x += outcome < 0;
+        });
+        return;
+      }
+      // Within a class sweep the order of the visits does not matter (its
+      // vertices are apart): a vertex may wait for three more of its valence,
+      // as long as the sweep's visits are all made before the next one's.
+      Waiting_fans waiting;
+      std::uint16_t current = 0;
       schedule.for_each_in_tile(t, [&](std::uint32_t slot, std::uint16_t c) {
-        const int outcome = visit(slot, sweep + std::uint32_t(c) + 1, h, b);
-        m += outcome > 0;
-        x += outcome < 0;
+        if(c != current)
+        {
+          visit_rest(waiting, sweep + std::uint32_t(current) + 1, m, x, h, b);
+          current = c;
+        }
+        const std::uint32_t now = sweep + std::uint32_t(c) + 1;
+        int outcome;
+        if(settled_outcome(slot, b, outcome))
+        {
+          m += outcome > 0;
+          x += outcome < 0;
+          return;
+        }
+        const std::size_t k = fan_batch_valence(cm, slot);
+        if(k == 0)
+        {
+          const std::size_t bounded_before = b;
+          outcome = decide(slot, h, b);
+          note_outcome(slot, now, outcome, b - bounded_before);
+          m += outcome > 0;
+          x += outcome < 0;
+          return;
+        }
+        waiting.slot[k][waiting.count[k]++] = slot;
+        if(waiting.count[k] == fan_batch_lanes) visit_batch(waiting, k, now, m, x, h, b);
       });
+      visit_rest(waiting, sweep + std::uint32_t(current) + 1, m, x, h, b);
     };
     for(std::size_t round = 0; round < schedule.number_of_rounds() && !report.interrupted; ++round)
     {
