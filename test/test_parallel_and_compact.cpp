@@ -139,6 +139,48 @@ TEST(CompactEngine, TrapeziumRuleFromThePatchGivesTheRuleBySlot)
   }
 }
 
+// A closed fan of triangles is recorded without the general walk's search of
+// the ring (Compact_mesh::record_triangle_fan()): the same records as the
+// general walk, vertex by vertex, on meshes with borders, inverted faces,
+// quads and several valences.
+TEST(CompactEngine, TriangleFansGiveTheRecordsOfTheGeneralWalk)
+{
+  Mesh sphere, grid, folded, quads, devil;
+  SMI::make_jittered_sphere(3, 1, 0.6, 5, sphere);
+  SMI::make_height_field_grid(12, SMI::cubic_surface_height, 0.24, 3, grid);
+  SMI::make_height_field_grid(12, SMI::cubic_surface_height, 0.45, 8, folded);
+  SMI::make_height_field_grid(12, SMI::cubic_surface_height, 0.2, 4, quads, SMI::Grid_cells::QUADS);
+  std::vector<const Mesh*> meshes{&sphere, &grid, &folded, &quads};
+  if(load_optional_mesh("mannequin-devil.off", devil)) meshes.push_back(&devil);
+  for(const Mesh* m : meshes)
+  {
+    using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, *m)),
+                                                decltype(get(CGAL::vertex_index, *m)), decltype(get(CGAL::face_index, *m))>;
+    Compact fast(*m, get(CGAL::vertex_point, *m), get(CGAL::vertex_index, *m), get(CGAL::face_index, *m));
+    Compact general(*m, get(CGAL::vertex_point, *m), get(CGAL::vertex_index, *m), get(CGAL::face_index, *m));
+    general.use_general_walks_only();
+    std::size_t fans = 0;
+    for(auto v : vertices(*m))
+    {
+      const std::size_t slot = fast.add_free_vertex(v);
+      ASSERT_EQ(general.add_free_vertex(v), slot);
+      const auto ring = fast.ring(slot), star = fast.star(slot);
+      ASSERT_EQ(std::vector<std::uint32_t>(ring.begin(), ring.end()),
+                std::vector<std::uint32_t>(general.ring(slot).begin(), general.ring(slot).end()));
+      ASSERT_EQ(std::vector<std::uint32_t>(star.begin(), star.end()),
+                std::vector<std::uint32_t>(general.star(slot).begin(), general.star(slot).end()));
+      ASSERT_EQ(fast.has_star_places(slot), general.has_star_places(slot));
+      for(std::size_t k = 0; k < ring.size(); ++k) EXPECT_EQ(fast.joined_by_edge(slot, k), general.joined_by_edge(slot, k));
+      if(!fast.has_star_places(slot)) continue;
+      const auto a = fast.star_places(slot), b = general.star_places(slot);
+      EXPECT_EQ(a.stored == nullptr, b.stored == nullptr);
+      fans += a.stored == nullptr;
+      for(std::size_t j = 0; j < star.size(); ++j) EXPECT_EQ(a[j], b[j]) << "slot " << slot << ", face " << j;
+    }
+    if(m != &quads) EXPECT_GT(fans, num_vertices(*m) / 2);
+  }
+}
+
 // The engine visits four TD vertices of a class at once where it can (closed
 // fans of triangles of one valence; see trapezium_fan_batch.h): the same
 // positions, counts and qualities as one by one, to the bit, on meshes of

@@ -998,6 +998,82 @@ private:
       }
   }
 
+  // The records of `v` when its faces are a closed fan of at most max_fan
+  // triangles, each holding `v` once, around a ring of distinct vertices: the
+  // usual interior vertex of a triangle mesh. They are those record() makes
+  // (a FAN layout), found without its search of the ring for every corner:
+  // in such a fan the corner before `v` in each face is the one after it in
+  // the face before, so the ring is the corner after `v` in each face but the
+  // last, with the corner before it in the first face second (see
+  // fan_places()); only its distinctness is checked (issue 6: the walks are
+  // the largest part of the set-up). Returns false, with nothing recorded
+  // and `kind` as it was, for any other vertex.
+  template <class IsCurveEdge>
+  bool record_triangle_fan(Free_vertex_records& r, vertex_descriptor v, std::uint32_t self, const Halfedges_in& around,
+                           const IsCurveEdge& is_curve_edge, Vertex_kind& kind) const
+  {
+    const std::size_t n = around.size();
+    if(uniform_degree_ != 3 || n < 3 || n > max_fan) return false;
+    std::uint32_t face_of[max_fan], after[max_fan], before[max_fan];
+    std::uint32_t rotations = 0;
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      const halfedge_descriptor h = around[j];
+      if(is_border(h, pmesh_)) return false;
+      const std::uint32_t f = std::uint32_t(get(fim_, face(h, pmesh_)));
+      const std::uint32_t* c = corner_.data() + 3 * std::size_t(f);
+      // Where `v` stands among the corners; it must stand there once.
+      const unsigned at = c[0] == self ? 0u : c[1] == self ? 1u : 2u;
+      const std::uint32_t next = c[at == 2 ? 0 : at + 1], previous = c[at == 0 ? 2 : at - 1];
+      if(c[at] != self || next == self || previous == self) return false;
+      face_of[j] = f;
+      after[j] = next;
+      before[j] = previous;
+      rotations |= std::uint32_t(at) << (2 * j);
+    }
+    // The fan closes: each face begins where the one before ends.
+    for(std::size_t j = 1; j < n; ++j)
+      if(before[j] != after[j - 1]) return false;
+    if(after[n - 1] != before[0]) return false;
+    // Its ring, in link order, holds each vertex once.
+    std::uint32_t ring[max_fan];
+    ring[0] = after[0];
+    ring[1] = before[0];
+    for(std::size_t j = 1; j + 1 < n; ++j) ring[j + 1] = after[j];
+    for(std::size_t a = 0; a < n; ++a)
+      for(std::size_t b = a + 1; b < n; ++b)
+        if(ring[a] == ring[b]) return false;
+
+    for(std::size_t j = 0; j < n; ++j)
+      if(is_curve_edge(around[j]))
+      {
+        if(kind.curve_edges < 2) kind.curve[kind.curve_edges] = std::uint32_t(get(vim_, source(around[j], pmesh_)));
+        ++kind.curve_edges;
+      }
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      r.ring.values.push_back(ring[j]);
+      r.push_joined(true); // the ring of a triangle fan is its edge neighbours
+      r.star.values.push_back(face_of[j]);
+    }
+    r.ring.close_row();
+    if(!r.star.start.empty()) r.star.start.push_back(std::uint32_t(r.star.values.size()));
+    const std::size_t slot = r.free_vertex.size();
+    if(r.fan_rotation.empty()) r.fan_rotation.assign(slot, 0);
+    r.fan_rotation.push_back(rotations);
+    if(!r.star_corner.empty())
+    {
+      // Stored places are kept for every entry from the first STORED vertex on.
+      const Star_places implied{nullptr, rotations, std::uint32_t(n)};
+      for(std::size_t j = 0; j < n; ++j) r.star_corner.push_back(implied[j]);
+    }
+    r.layout.push_back(FAN);
+    r.free_vertex.push_back(v);
+    r.free_index.push_back(self);
+    if(!r.curve.empty()) r.curve.push_back({no_slot, no_slot});
+    return true;
+  }
+
   // One walk around `v`, whose incoming halfedges are `around` (see
   // gather_halfedges_in()): appends its records to `r` (see add_and_classify()).
   template <class IsCurveEdge>
@@ -1006,6 +1082,7 @@ private:
   {
     kind = Vertex_kind();
     const std::uint32_t self = std::uint32_t(get(vim_, v));
+    if(!general_walks_only_ && record_triangle_fan(r, v, self, around, is_curve_edge, kind)) return;
     const std::size_t first = r.ring.values.size();
     bool local = true;
     // This vertex's places, kept here until its layout is known.
@@ -1115,6 +1192,12 @@ private:
 
   Free_vertex_records r_;
   Large_array<std::uint32_t> slot_of_index_;
+  bool general_walks_only_ = false;
+
+public:
+  // Records every vertex added from now on with the general walk of record(),
+  // also a closed fan of triangles (for the test that both give the same records).
+  void use_general_walks_only() { general_walks_only_ = true; }
 };
 
 // The centroid of the edge neighbours of the free vertex of `slot`, moved into
