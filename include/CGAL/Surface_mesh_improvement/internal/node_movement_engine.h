@@ -809,13 +809,16 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_lanes];
     std::uint8_t count[fan_batch_max_valence + 1] = {};
   };
-  // Visits the batch of valence k of `waiting`, then counts and notes its outcomes.
+  // Visits the batch of valence k of `waiting` (full, or what is left at the
+  // end of a class sweep), then counts and notes its outcomes.
   const auto visit_batch = [&](Waiting_fans& waiting, std::size_t k, std::uint32_t now, std::size_t& m,
                                std::size_t& x, std::size_t& h, std::size_t& b) {
 #ifdef CGAL_SMI_FAN_BATCH_AVX2
     int outcome[fan_batch_lanes];
-    visit_trapezium_fans(cm, waiting.slot[k], k, reference.data(), quality.data(), outcome, positive_quality_margin);
-    for(std::size_t l = 0; l < fan_batch_lanes; ++l)
+    const std::size_t count = waiting.count[k];
+    visit_trapezium_fans(cm, waiting.slot[k], count, k, reference.data(), quality.data(), outcome,
+                         positive_quality_margin);
+    for(std::size_t l = 0; l < count; ++l)
     {
       const std::uint32_t slot = waiting.slot[k][l];
       int o = outcome[l];
@@ -838,22 +841,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 #endif
     waiting.count[k] = 0;
   };
-  // The rest of a class sweep, fewer than a batch of each valence: one by one.
+  // The rest of a class sweep, fewer than a batch of each valence, in part
+  // batches: on an irregular mesh (12,977 vertices of valences 3 to 12, tiles
+  // of 256) they are a good part of the visits, and even a lane or two take
+  // less time than the one-by-one visit.
   const auto visit_rest = [&](Waiting_fans& waiting, std::uint32_t now, std::size_t& m, std::size_t& x,
                               std::size_t& h, std::size_t& b) {
     for(std::size_t k = 0; k <= fan_batch_max_valence; ++k)
-    {
-      for(std::size_t l = 0; l < waiting.count[k]; ++l)
-      {
-        const std::uint32_t slot = waiting.slot[k][l];
-        const std::size_t bounded_before = b;
-        const int o = decide(slot, h, b);
-        note_outcome(slot, now, o, b - bounded_before);
-        m += o > 0;
-        x += o < 0;
-      }
-      waiting.count[k] = 0;
-    }
+      if(waiting.count[k] != 0) visit_batch(waiting, k, now, m, x, h, b);
   };
 
   // Writes the moved vertices back through the point map; the others keep their exact points.

@@ -29,7 +29,7 @@ namespace internal {
 // valence. The vertices of one colour class of a tile share no face and
 // none is in another's ring (see Visit_schedule), so visiting them in any
 // order, or together, gives the same result; four of one valence are visited
-// here in the four lanes of AVX2 registers.
+// here in the four lanes of AVX2 registers (fewer, at the end of a class).
 //
 // Each lane repeats the one-by-one visit to the bit: the same operations in
 // the same order (trapezium_position(), triangle_signed_quality(), the strict
@@ -108,15 +108,17 @@ CGAL_SMI_AVX2_HELPER __m256d finite(__m256d a)
 #undef CGAL_SMI_AVX2_HELPER
 } // namespace fan_batch
 
-// Visits the free vertices of `slots` (fan_batch_lanes of them, of valence
-// `k`, pairwise apart as in one colour class) with TD and the strict quality
-// check; `reference` and `quality` are the engine's reference normals and
-// quality cache by face number. A moved vertex has its point and its star's
-// qualities written; `outcome` receives a Fan_visit_outcome per lane.
+// Visits the free vertices of `slots` (`vertices` of them, 1 to fan_batch_lanes,
+// of valence `k`, pairwise apart as in one colour class) with TD and the
+// strict quality check; `reference` and `quality` are the engine's reference
+// normals and quality cache by face number. A moved vertex has its point and
+// its star's qualities written; `outcome` receives a Fan_visit_outcome for
+// each of them. The lanes beyond `vertices` repeat the first
+// vertex and write nothing.
 template <class Compact>
-__attribute__((target("avx2"))) void visit_trapezium_fans(Compact& cm, const std::uint32_t* slots, std::size_t k,
-                                                            const Vec3f* reference, double* quality, int* outcome,
-                                                            double positive_margin)
+__attribute__((target("avx2"))) void visit_trapezium_fans(Compact& cm, const std::uint32_t* slots, std::size_t vertices,
+                                                            std::size_t k, const Vec3f* reference, double* quality,
+                                                            int* outcome, double positive_margin)
 {
   using namespace fan_batch;
   constexpr std::size_t L = fan_batch_lanes;
@@ -130,7 +132,7 @@ __attribute__((target("avx2"))) void visit_trapezium_fans(Compact& cm, const std
   const std::uint32_t* star[L];
   for(std::size_t l = 0; l < L; ++l)
   {
-    const std::uint32_t slot = slots[l];
+    const std::uint32_t slot = slots[l < vertices ? l : 0];
     self[l] = cm.free_index(slot);
     const Vec3 p = cm.point(self[l]);
     P[0][0][l] = p.x;
@@ -270,7 +272,7 @@ __attribute__((target("avx2"))) void visit_trapezium_fans(Compact& cm, const std
   _mm256_store_pd(candidate[2], cz);
   const int moves_mask = _mm256_movemask_pd(moves), checked_mask = _mm256_movemask_pd(checked),
             passes_mask = _mm256_movemask_pd(passes);
-  for(std::size_t l = 0; l < L; ++l)
+  for(std::size_t l = 0; l < vertices; ++l)
   {
     const int bit = 1 << l;
     if(!(moves_mask & bit))
