@@ -842,9 +842,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     waiting.count[k] = 0;
   };
   // The rest of a class sweep, fewer than a batch of each valence, in part
-  // batches: on an irregular mesh (12,977 vertices of valences 3 to 12, tiles
-  // of 256) they are a good part of the visits, and even a lane or two take
-  // less time than the one-by-one visit.
+  // batches (the unused lanes write nothing): on an irregular mesh they are
+  // a good part of the visits (issue 6: 5,067 of about 62,000 in 5 passes at
+  // 12,977 vertices of valences 3 to 12, in tiles of 256).
   const auto visit_rest = [&](Waiting_fans& waiting, std::uint32_t now, std::size_t& m, std::size_t& x,
                               std::size_t& h, std::size_t& b) {
     for(std::size_t k = 0; k <= fan_batch_max_valence; ++k)
@@ -890,25 +890,17 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           current = c;
         }
         const std::uint32_t now = sweep + std::uint32_t(c) + 1;
-        int outcome;
-        if(settled_outcome(slot, b, outcome))
-        {
-          m += outcome > 0;
-          x += outcome < 0;
-          return;
-        }
         const std::size_t k = fan_batch_valence(cm, slot);
-        if(k == 0)
+        int outcome;
+        if(k != 0 && !settled_outcome(slot, b, outcome))
         {
-          const std::size_t bounded_before = b;
-          outcome = decide(slot, h, b);
-          note_outcome(slot, now, outcome, b - bounded_before);
-          m += outcome > 0;
-          x += outcome < 0;
+          waiting.slot[k][waiting.count[k]++] = slot;
+          if(waiting.count[k] == fan_batch_lanes) visit_batch(waiting, k, now, m, x, h, b);
           return;
         }
-        waiting.slot[k][waiting.count[k]++] = slot;
-        if(waiting.count[k] == fan_batch_lanes) visit_batch(waiting, k, now, m, x, h, b);
+        if(k == 0) outcome = visit(slot, now, h, b);
+        m += outcome > 0;
+        x += outcome < 0;
       });
       visit_rest(waiting, sweep + std::uint32_t(current) + 1, m, x, h, b);
     };
