@@ -1021,7 +1021,7 @@ private:
       const halfedge_descriptor h = around[j];
       if(is_border(h, pmesh_)) return false;
       const std::uint32_t f = std::uint32_t(get(fim_, face(h, pmesh_)));
-      const std::uint32_t* c = corner_.data() + 3 * std::size_t(f);
+      const Index_span c = corners_of(f);
       // Where `v` stands among the corners; it must stand there once.
       const unsigned at = c[0] == self ? 0u : c[1] == self ? 1u : 2u;
       const std::uint32_t next = c[at == 2 ? 0 : at + 1], previous = c[at == 0 ? 2 : at - 1];

@@ -781,14 +781,17 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       state.bounded = std::uint16_t((std::min)(bounded_in_visit, std::size_t(0xFFFF)));
     }
   };
-  // `now` is the class sweep of the visit.
+  // decide(), and what it decided noted; `now` is the class sweep of the visit.
+  auto decide_and_note = [&](std::uint32_t slot, std::uint32_t now, std::size_t& halved, std::size_t& bounded) {
+    const std::size_t bounded_before = bounded;
+    const int outcome = decide(slot, halved, bounded);
+    note_outcome(slot, now, outcome, bounded - bounded_before);
+    return outcome;
+  };
   auto visit = [&](std::uint32_t slot, std::uint32_t now, std::size_t& halved, std::size_t& bounded) -> int {
     int outcome;
     if(settled_outcome(slot, bounded, outcome)) return outcome;
-    const std::size_t bounded_before = bounded;
-    outcome = decide(slot, halved, bounded);
-    note_outcome(slot, now, outcome, bounded - bounded_before);
-    return outcome;
+    return decide_and_note(slot, now, halved, bounded);
   };
 
   // Batches of four TD visits (see trapezium_fan_batch.h) for what the default
@@ -823,11 +826,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       const std::uint32_t slot = waiting.slot[k][l];
       int o = outcome[l];
       if(o == FAN_VISIT_ONE_BY_ONE)
-      {
-        const std::size_t bounded_before = b;
-        o = decide(slot, h, b);
-        note_outcome(slot, now, o, b - bounded_before);
-      }
+        o = decide_and_note(slot, now, h, b);
       else
       {
         if(o > 0 && !Compact::works_in_place) moved_ever[slot] = 1;
