@@ -998,6 +998,25 @@ private:
       }
   }
 
+  // Counts h, a halfedge pointing to the walked vertex, in `kind` when it is a
+  // curve edge (see Vertex_kind).
+  template <class IsCurveEdge>
+  void note_curve_edge(halfedge_descriptor h, const IsCurveEdge& is_curve_edge, Vertex_kind& kind) const
+  {
+    if(!is_curve_edge(h)) return;
+    if(kind.curve_edges < 2) kind.curve[kind.curve_edges] = std::uint32_t(get(vim_, source(h, pmesh_)));
+    ++kind.curve_edges;
+  }
+  // Closes the records of the walked vertex `v` (index `self`), of layout `layout`.
+  static void close_vertex_record(Free_vertex_records& r, vertex_descriptor v, std::uint32_t self, Star_layout layout)
+  {
+    r.layout.push_back(layout);
+    r.stored_vertices += layout == STORED;
+    r.free_vertex.push_back(v);
+    r.free_index.push_back(self);
+    if(!r.curve.empty()) r.curve.push_back({no_slot, no_slot});
+  }
+
   // The records of `v` when its faces are a closed fan of at most max_fan
   // triangles, each holding `v` once, around a ring of distinct vertices: the
   // usual interior vertex of a triangle mesh. They are those record() makes
@@ -1044,12 +1063,7 @@ private:
       for(std::size_t b = a + 1; b < n; ++b)
         if(ring[a] == ring[b]) return false;
 
-    for(std::size_t j = 0; j < n; ++j)
-      if(is_curve_edge(around[j]))
-      {
-        if(kind.curve_edges < 2) kind.curve[kind.curve_edges] = std::uint32_t(get(vim_, source(around[j], pmesh_)));
-        ++kind.curve_edges;
-      }
+    for(halfedge_descriptor h : around) note_curve_edge(h, is_curve_edge, kind);
     for(std::size_t j = 0; j < n; ++j)
     {
       r.ring.values.push_back(ring[j]);
@@ -1067,10 +1081,7 @@ private:
       const Star_places implied{nullptr, rotations, std::uint32_t(n)};
       for(std::size_t j = 0; j < n; ++j) r.star_corner.push_back(implied[j]);
     }
-    r.layout.push_back(FAN);
-    r.free_vertex.push_back(v);
-    r.free_index.push_back(self);
-    if(!r.curve.empty()) r.curve.push_back({no_slot, no_slot});
+    close_vertex_record(r, v, self, FAN);
     return true;
   }
 
@@ -1091,11 +1102,7 @@ private:
     bool fan = true; // so far, a fan of triangles (see Star_layout)
     for(halfedge_descriptor h : around)
     {
-      if(is_curve_edge(h))
-      {
-        if(kind.curve_edges < 2) kind.curve[kind.curve_edges] = std::uint32_t(get(vim_, source(h, pmesh_)));
-        ++kind.curve_edges;
-      }
+      note_curve_edge(h, is_curve_edge, kind);
       if(is_border(h, pmesh_))
       {
         kind.on_border = true;
@@ -1183,11 +1190,7 @@ private:
       r.fan_rotation.push_back(0);
     if(!fan && local && r.star_corner.empty()) r.star_corner_first = r.star.values.size() - n;
     if(!r.star_corner.empty() || (!fan && local)) r.star_corner.insert(r.star_corner.end(), places.begin(), places.end());
-    r.layout.push_back(fan ? FAN : local ? STORED : FACE_RECORDS);
-    r.stored_vertices += !fan && local;
-    r.free_vertex.push_back(v);
-    r.free_index.push_back(self);
-    if(!r.curve.empty()) r.curve.push_back({no_slot, no_slot});
+    close_vertex_record(r, v, self, fan ? FAN : local ? STORED : FACE_RECORDS);
   }
 
   Free_vertex_records r_;
