@@ -105,12 +105,13 @@ void for_each_free_neighbour(const Compact& cm, const std::vector<std::vector<st
     }
 }
 
-// The tiles of a visit schedule (see Visit_schedule), before their rounds.
+// The tiles of a visit schedule (see Visit_schedule) and their rounds.
 struct Visit_tiles
 {
-  Large_array<std::uint32_t> tile_of;       // per slot
   Large_array<std::uint32_t> grown;         // the slots tile by tile, each tile in the order it was reached
   Large_array<std::uint32_t> tile_first{0}; // tile t is grown[tile_first[t] .. tile_first[t + 1])
+  Large_array<std::uint32_t> round_of;      // per tile
+  std::size_t rounds = 0;
 };
 
 // Grows the tiles breadth-first, on one thread: each step depends on the
@@ -118,6 +119,16 @@ struct Visit_tiles
 // reference normals (issue 6: about 0.03 s at 828,673 vertices, on one thread
 // in a set-up that otherwise runs on all). `tile_size` 0 stands for
 // visit_tile_size(n).
+//
+// Each tile takes its round as soon as it is grown: the greedy colour, in
+// tile order, apart from the rounds of the tiles grown before it that hold a
+// neighbour of one of its vertices. When a tile is complete, every neighbour
+// of its vertices is in it, in an earlier tile, or in none yet (then in a
+// later one, which sees this one as earlier), so the neighbours met while it
+// grows, and those of its last vertices, which it is full before reaching,
+// are all it needs. (A separate scan of every ring for the earlier tiles,
+// after the growth, read the rings and slots again, mostly from memory
+// rather than from the cache: issue 6.)
 template <class Compact>
 Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<std::uint32_t>>& also_apart,
                              std::size_t tile_size = 0)
@@ -127,24 +138,36 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
   if(tile_size == 0) tile_size = visit_tile_size(n);
   tile_size = (std::max)(std::min(tile_size, std::size_t(0xFFFF)), std::size_t(1)); // colours fit 16 bits
   Visit_tiles result;
-  Large_array<std::uint32_t>& tile_of = result.tile_of;
+  Large_array<std::uint32_t> tile_of(n, none);
   Large_array<std::uint32_t>& grown = result.grown;
   Large_array<std::uint32_t>& tile_first = result.tile_first;
-  tile_of.assign(n, none);
+  Large_array<std::uint32_t>& round_of = result.round_of;
   grown.reserve(n);
+  boost::container::small_vector<char, 32> taken_round; // by the earlier neighbours of the tile growing
   for(std::size_t seed = 0; seed < n; ++seed)
   {
     if(tile_of[seed] != none) continue;
     const std::uint32_t tile = std::uint32_t(tile_first.size() - 1);
     const std::size_t first = grown.size();
+    taken_round.assign(result.rounds + 1, 0);
+    const auto note_earlier = [&](std::uint32_t other) {
+      if(tile_of[other] != none && tile_of[other] != tile) taken_round[round_of[tile_of[other]]] = 1;
+    };
     tile_of[seed] = tile;
     grown.push_back(std::uint32_t(seed));
-    for(std::size_t next = first; next < grown.size() && grown.size() - first < tile_size; ++next)
+    std::size_t next = first;
+    for(; next < grown.size() && grown.size() - first < tile_size; ++next)
       for_each_free_neighbour(cm, also_apart, grown[next], [&](std::uint32_t other) {
+        note_earlier(other);
         if(tile_of[other] != none || grown.size() - first >= tile_size) return;
         tile_of[other] = tile;
         grown.push_back(other);
       });
+    for(; next < grown.size(); ++next) for_each_free_neighbour(cm, also_apart, grown[next], note_earlier);
+    std::uint32_t r = 0;
+    while(taken_round[r]) ++r;
+    round_of.push_back(r);
+    result.rounds = (std::max)(result.rounds, std::size_t(r) + 1);
     tile_first.push_back(std::uint32_t(grown.size()));
   }
   return result;
@@ -156,8 +179,9 @@ struct No_step_beside
   void operator()() const {}
 };
 
-// Builds the schedule of the free vertices of `cm` from `grown`, the tiles
-// grow_visit_tiles() gave for the same records and `also_apart`, and gives
+// Builds the schedule of the free vertices of `cm` from `grown_tiles`, the
+// tiles and rounds grow_visit_tiles() gave for the same records and
+// `also_apart`, and gives
 // the vertices their new slots (see Visit_schedule): `cm`'s records and
 // `also_apart` (per slot; may be empty) are reordered, and `reorder(order)`
 // is called for the caller's own per-slot data, new slot i being old slot
@@ -176,41 +200,10 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   const auto for_each_free_neighbour = [&](std::size_t slot, auto&& body) {
     internal::for_each_free_neighbour(cm, also_apart, slot, body);
   };
-  Large_array<std::uint32_t>& tile_of = grown_tiles.tile_of;
   Large_array<std::uint32_t>& grown = grown_tiles.grown;
   const Large_array<std::uint32_t>& tile_first = grown_tiles.tile_first;
+  const Large_array<std::uint32_t>& round_of = grown_tiles.round_of;
   const std::size_t tiles = tile_first.size() - 1;
-
-  // Rounds: greedy colours of the tiles, in tile order, apart from the
-  // neighbouring tiles coloured before. Each tile's earlier neighbours are
-  // listed first (in parallel: each tile writes its own list), then coloured.
-  std::vector<std::vector<std::uint32_t>> earlier_neighbours(tiles);
-  for_each_index(tiles, parallel, 1, [&](std::size_t t) {
-    std::vector<std::uint32_t>& list = earlier_neighbours[t];
-    for(std::size_t i = tile_first[t]; i < tile_first[t + 1]; ++i)
-      for_each_free_neighbour(grown[i], [&](std::uint32_t other) {
-        if(tile_of[other] < t) list.push_back(tile_of[other]);
-      });
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    list.shrink_to_fit();
-  });
-  Large_array<std::uint32_t> round_of(tiles, 0);
-  std::size_t rounds = 0;
-  {
-    boost::container::small_vector<char, 32> used;
-    for(std::size_t t = 0; t < tiles; ++t)
-    {
-      used.assign(rounds + 1, 0);
-      for(std::uint32_t u : earlier_neighbours[t]) used[round_of[u]] = 1;
-      std::uint32_t r = 0;
-      while(used[r]) ++r;
-      round_of[t] = r;
-      rounds = (std::max)(rounds, std::size_t(r) + 1);
-    }
-  }
-  std::vector<std::vector<std::uint32_t>>().swap(earlier_neighbours);
-  Large_array<std::uint32_t>().swap(tile_of);
 
   // The new slots: round by round, tiles in tile order within a round.
   Visit_schedule schedule;
