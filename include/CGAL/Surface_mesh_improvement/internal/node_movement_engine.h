@@ -438,13 +438,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   };
   // The visiting order, which gives the free vertices new slots. Built before
   // the per-face and per-vertex state of the passes, so that its scratch is
-  // not part of the peak memory of the call. The numbering needs the new
-  // slots, and runs beside the colour classes of the schedule: it is a scan
-  // on one thread (issue 6: at 12,977 vertices on 2 threads, about a tenth
-  // of the set-up).
+  // not part of the peak memory of the call. The numbering needs the new slots.
   const Visit_schedule schedule = make_visit_schedule(
     cm, beyond_ring, std::move(tiles), [&](const Large_array<std::uint32_t>& order) { reorder_rows(creases_of, order); },
-    settings.parallel, number_star_faces);
+    settings.parallel);
+  number_star_faces();
 
   // The signed quality of every star face, kept up to date as vertices move:
   // a visit then only measures its star at the candidate position.

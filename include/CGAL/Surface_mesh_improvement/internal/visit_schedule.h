@@ -39,15 +39,19 @@ inline std::size_t visit_tile_size(std::size_t n)
 // *round*) hold neighbours: no vertex of one is in the ring (or in
 // `also_apart`) of a vertex of the other. A pass runs the rounds in turn; in a
 // round each tile sweeps its own colour classes (vertices of a class share no
-// face) in turn, each class in slot order. Tiles of one round touch disjoint
-// data, so they may run concurrently with the result of running them one by
-// one, in any order: the result is the same for every thread count.
+// face) in turn, each class in the order the tile grew. Tiles of one round
+// touch disjoint data, so they may run concurrently with the result of running
+// them one by one, in any order: the result is the same for every thread count.
 //
 // The free vertices get new slots in this order (round by round, tile by tile,
-// each tile in the order it grew), so a tile is a range of slots: its records
-// are neighbours in memory, and the cache holds them from one class sweep to
-// the next. Threads synchronise once per round (with a progress callback, once
-// per block of tiles) rather than once per class.
+// class by class, each class in the order the tile grew), so a tile is a range
+// of slots and so is each of its classes: a tile's records are neighbours in
+// memory, the cache holds them from one class sweep to the next, and a sweep
+// reads its slots one after the other. (With the slots of a tile in the order
+// it grew, every sweep scanned the colours of the whole tile for those of its
+// class, and about one slot in two missed the branch predictor: issue 6.)
+// Threads synchronise once per round (with a progress callback, once per
+// block of tiles) rather than once per class.
 // (Colour classes of the whole mesh, before, read every record of the mesh
 // once per class, most of them a cache miss on a large mesh: issue 6.)
 struct Visit_schedule
@@ -56,8 +60,9 @@ struct Visit_schedule
   Large_array<std::uint32_t> tile_start{0};
   // Round r holds the tiles round_start[r] .. round_start[r + 1] - 1.
   Large_array<std::uint32_t> round_start{0};
-  // The class of each slot within its tile. Below the tile size: a greedy
-  // colour is at most the number of neighbours coloured before it.
+  // The class of each slot within its tile, non-decreasing along a tile. Below
+  // the tile size: a greedy colour is at most the number of neighbours
+  // coloured before it.
   Large_array<std::uint16_t> colour;
   Large_array<std::uint16_t> classes_of_tile; // how many classes each tile has
   std::size_t classes = 0;                     // the most classes of a tile
@@ -69,9 +74,7 @@ struct Visit_schedule
   template <class Visit>
   void for_each_in_tile(std::size_t t, const Visit& visit) const
   {
-    for(std::uint16_t c = 0; c < classes_of_tile[t]; ++c)
-      for(std::uint32_t slot = tile_start[t]; slot != tile_start[t + 1]; ++slot)
-        if(colour[slot] == c) visit(slot, c);
+    for(std::uint32_t slot = tile_start[t]; slot != tile_start[t + 1]; ++slot) visit(slot, colour[slot]);
   }
 };
 
@@ -105,13 +108,16 @@ void for_each_free_neighbour(const Compact& cm, const std::vector<std::vector<st
     }
 }
 
-// The tiles of a visit schedule (see Visit_schedule) and their rounds.
+// The tiles of a visit schedule (see Visit_schedule), their rounds and their
+// colour classes, by the slots the vertices have before the schedule.
 struct Visit_tiles
 {
-  Large_array<std::uint32_t> grown;         // the slots tile by tile, each tile in the order it was reached
-  Large_array<std::uint32_t> tile_first{0}; // tile t is grown[tile_first[t] .. tile_first[t + 1])
-  Large_array<std::uint32_t> round_of;      // per tile
+  Large_array<std::uint32_t> grown;           // the slots tile by tile, each tile in the order it was reached
+  Large_array<std::uint32_t> tile_first{0};   // tile t is grown[tile_first[t] .. tile_first[t + 1])
+  Large_array<std::uint32_t> round_of;        // per tile
   std::size_t rounds = 0;
+  Large_array<std::uint16_t> colour;          // per slot: its class within its tile
+  Large_array<std::uint16_t> classes_of_tile; // per tile
 };
 
 // Grows the tiles breadth-first, on one thread: each step depends on the
@@ -126,9 +132,12 @@ struct Visit_tiles
 // of its vertices is in it, in an earlier tile, or in none yet (then in a
 // later one, which sees this one as earlier), so the neighbours met while it
 // grows, and those of its last vertices, which it is full before reaching,
-// are all it needs. (A separate scan of every ring for the earlier tiles,
-// after the growth, read the rings and slots again, mostly from memory
-// rather than from the cache: issue 6.)
+// are all it needs. Each vertex takes its class in the same scan of its
+// neighbours: the greedy colour, in the order the tile grew, apart from the
+// vertices of the tile reached and coloured before it (those reached after
+// it have no colour yet). (Separate scans of every ring for the earlier
+// tiles and for the classes, after the growth, read the rings and slots
+// again, mostly from memory rather than from the cache: issue 6.)
 template <class Compact>
 Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<std::uint32_t>>& also_apart,
                              std::size_t tile_size = 0)
@@ -137,47 +146,57 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
   const std::size_t n = cm.number_of_free_vertices();
   if(tile_size == 0) tile_size = visit_tile_size(n);
   tile_size = (std::max)(std::min(tile_size, std::size_t(0xFFFF)), std::size_t(1)); // colours fit 16 bits
+  constexpr std::uint16_t no_colour = 0xFFFFu;
   Visit_tiles result;
   Large_array<std::uint32_t> tile_of(n, none);
   Large_array<std::uint32_t>& grown = result.grown;
   Large_array<std::uint32_t>& tile_first = result.tile_first;
   Large_array<std::uint32_t>& round_of = result.round_of;
+  Large_array<std::uint16_t>& colour = result.colour;
+  colour.assign(n, no_colour);
   grown.reserve(n);
   boost::container::small_vector<char, 32> taken_round; // by the earlier neighbours of the tile growing
+  boost::container::small_vector<char, 32> taken_colour; // by the neighbours of the vertex being coloured
   for(std::size_t seed = 0; seed < n; ++seed)
   {
     if(tile_of[seed] != none) continue;
     const std::uint32_t tile = std::uint32_t(tile_first.size() - 1);
     const std::size_t first = grown.size();
     taken_round.assign(result.rounds + 1, 0);
-    const auto note_earlier = [&](std::uint32_t other) {
-      if(tile_of[other] != none && tile_of[other] != tile) taken_round[round_of[tile_of[other]]] = 1;
-    };
+    std::size_t classes = 1;
     tile_of[seed] = tile;
     grown.push_back(std::uint32_t(seed));
-    std::size_t next = first;
-    for(; next < grown.size() && grown.size() - first < tile_size; ++next)
+    for(std::size_t next = first; next < grown.size(); ++next)
+    {
+      taken_colour.assign(classes + 1, 0);
       for_each_free_neighbour(cm, also_apart, grown[next], [&](std::uint32_t other) {
-        note_earlier(other);
-        if(tile_of[other] != none || grown.size() - first >= tile_size) return;
-        tile_of[other] = tile;
-        grown.push_back(other);
+        const std::uint32_t other_tile = tile_of[other];
+        if(other_tile == tile)
+        {
+          if(colour[other] != no_colour) taken_colour[colour[other]] = 1;
+        }
+        else if(other_tile != none)
+          taken_round[round_of[other_tile]] = 1;
+        else if(grown.size() - first < tile_size)
+        {
+          tile_of[other] = tile;
+          grown.push_back(other);
+        }
       });
-    for(; next < grown.size(); ++next) for_each_free_neighbour(cm, also_apart, grown[next], note_earlier);
+      std::uint16_t c = 0;
+      while(taken_colour[c]) ++c;
+      colour[grown[next]] = c;
+      classes = (std::max)(classes, std::size_t(c) + 1);
+    }
     std::uint32_t r = 0;
     while(taken_round[r]) ++r;
     round_of.push_back(r);
     result.rounds = (std::max)(result.rounds, std::size_t(r) + 1);
+    result.classes_of_tile.push_back(std::uint16_t(classes));
     tile_first.push_back(std::uint32_t(grown.size()));
   }
   return result;
 }
-
-// The default of make_visit_schedule()'s `beside`: no step.
-struct No_step_beside
-{
-  void operator()() const {}
-};
 
 // Builds the schedule of the free vertices of `cm` from `grown_tiles`, the
 // tiles and rounds grow_visit_tiles() gave for the same records and
@@ -187,73 +206,54 @@ struct No_step_beside
 // is called for the caller's own per-slot data, new slot i being old slot
 // order[i]. Deterministic: it depends on the records of `cm` only, not on
 // `parallel` (whether the steps that allow it run on all TBB threads).
-// `beside()`, if given, runs once the records have their new slots, at the
-// same time as the colour classes (with `parallel`): a caller's step that
-// needs the new slots but neither the classes nor the ring rows, which the
-// classes read (the engine numbers the star faces there: a sequential scan
-// that would otherwise hold up the other threads; issue 6).
-template <class Compact, class Reorder, class Beside = No_step_beside>
+template <class Compact, class Reorder>
 Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart, Visit_tiles grown_tiles,
-                                   const Reorder& reorder, bool parallel = false, const Beside& beside = Beside())
+                                   const Reorder& reorder, bool parallel = false)
 {
   const std::size_t n = cm.number_of_free_vertices();
-  const auto for_each_free_neighbour = [&](std::size_t slot, auto&& body) {
-    internal::for_each_free_neighbour(cm, also_apart, slot, body);
-  };
-  Large_array<std::uint32_t>& grown = grown_tiles.grown;
+  const Large_array<std::uint32_t>& grown = grown_tiles.grown;
   const Large_array<std::uint32_t>& tile_first = grown_tiles.tile_first;
   const Large_array<std::uint32_t>& round_of = grown_tiles.round_of;
+  const Large_array<std::uint16_t>& colour_of = grown_tiles.colour;
   const std::size_t tiles = tile_first.size() - 1;
 
-  // The new slots: round by round, tiles in tile order within a round.
+  // The new slots: round by round, tiles in tile order within a round, and
+  // within a tile class by class, each class in the order the tile grew.
   Visit_schedule schedule;
   Large_array<std::uint32_t> by_round(tiles);
   for(std::size_t t = 0; t < tiles; ++t) by_round[t] = std::uint32_t(t);
   std::stable_sort(by_round.begin(), by_round.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return round_of[a] < round_of[b]; });
-  Large_array<std::uint32_t> order;
-  order.reserve(n);
+  Large_array<std::uint32_t> order(n);
+  schedule.colour.assign(n, 0);
+  schedule.classes_of_tile.assign(tiles, 0);
+  boost::container::small_vector<std::uint32_t, 32> class_next; // where the next slot of each class goes
+  std::uint32_t placed = 0;
   for(std::size_t i = 0; i < tiles; ++i)
   {
     const std::uint32_t t = by_round[i];
-    order.insert(order.end(), grown.begin() + tile_first[t], grown.begin() + tile_first[t + 1]);
-    schedule.tile_start.push_back(std::uint32_t(order.size()));
+    const std::size_t classes = grown_tiles.classes_of_tile[t];
+    class_next.assign(classes + 1, 0);
+    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k) ++class_next[colour_of[grown[k]] + 1];
+    class_next[0] = placed;
+    for(std::size_t c = 0; c < classes; ++c) class_next[c + 1] += class_next[c];
+    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k)
+    {
+      const std::uint16_t c = colour_of[grown[k]];
+      schedule.colour[class_next[c]] = c;
+      order[class_next[c]++] = grown[k];
+    }
+    placed += tile_first[t + 1] - tile_first[t];
+    schedule.tile_start.push_back(placed);
+    schedule.classes_of_tile[i] = std::uint16_t(classes);
+    schedule.classes = (std::max)(schedule.classes, classes);
     if(i + 1 == tiles || round_of[by_round[i + 1]] != round_of[t]) schedule.round_start.push_back(std::uint32_t(i + 1));
   }
-  Large_array<std::uint32_t>().swap(grown);
+  grown_tiles = Visit_tiles(); // given back before the records are copied
   cm.reorder_free_vertices(order, parallel);
   reorder_rows(also_apart, order);
   reorder(order);
   Large_array<std::uint32_t>().swap(order);
-
-  // Classes within each tile, now a range of slots: greedy in slot order,
-  // apart from the neighbours of the same tile coloured before. Tile by tile,
-  // in parallel: a tile reads and writes the colours of its own slots only.
-  schedule.colour.assign(n, 0);
-  Large_array<std::uint16_t>& classes_of_tile = schedule.classes_of_tile;
-  classes_of_tile.assign(schedule.number_of_tiles(), 0);
-  const auto colour_classes = [&]() {
-    for_each_index(schedule.number_of_tiles(), parallel, 1, [&](std::size_t t) {
-      const std::uint32_t first = schedule.tile_start[t];
-      boost::container::small_vector<char, 32> used;
-      std::size_t classes = 1;
-      for(std::uint32_t slot = first; slot != schedule.tile_start[t + 1]; ++slot)
-      {
-        used.assign(classes + 1, 0);
-        for_each_free_neighbour(slot, [&](std::uint32_t other) {
-          if(other >= first && other < slot) used[schedule.colour[other]] = 1;
-        });
-        std::size_t c = 0;
-        while(used[c]) ++c;
-        schedule.colour[slot] = std::uint16_t(c);
-        classes = (std::max)(classes, c + 1);
-      }
-      classes_of_tile[t] = std::uint16_t(classes);
-    });
-  };
-  run_both(parallel, colour_classes, beside);
-  schedule.classes = 0;
-  for(std::uint16_t c : classes_of_tile) schedule.classes = (std::max)(schedule.classes, std::size_t(c));
   return schedule;
 }
 
