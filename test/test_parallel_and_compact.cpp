@@ -445,7 +445,11 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
           tile_of[slot] = t;
           round_of[slot] = r;
           ASSERT_LT(schedule.colour[slot], schedule.classes_of_tile[t]);
+          // A tile's slots go class by class: a class sweep is a range of slots.
+          if(slot > schedule.tile_start[t]) ASSERT_LE(schedule.colour[slot - 1], schedule.colour[slot]) << name;
         }
+        // Every class of the tile holds a vertex.
+        ASSERT_EQ(schedule.colour[schedule.tile_start[t + 1] - 1] + 1u, schedule.classes_of_tile[t]) << name;
       }
     // The faces numbered by the first star row that lists them (TD's fast
     // path, once the face corners are given back).
