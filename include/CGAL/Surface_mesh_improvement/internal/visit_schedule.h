@@ -225,8 +225,12 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   std::stable_sort(by_round.begin(), by_round.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return round_of[a] < round_of[b]; });
   Large_array<std::uint32_t> order(n);
-  schedule.colour.assign(n, 0);
   schedule.classes_of_tile.assign(tiles, 0);
+  // The slots of every class, tile after tile in the new order (a few per
+  // tile): the colours by new slot follow from them once the records are
+  // copied, so that they are not held while the copies are (issue 6: the
+  // peak memory of a call).
+  Large_array<std::uint32_t> class_size;
   boost::container::small_vector<std::uint32_t, 32> class_next; // where the next slot of each class goes
   std::uint32_t placed = 0;
   for(std::size_t i = 0; i < tiles; ++i)
@@ -235,14 +239,10 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
     const std::size_t classes = grown_tiles.classes_of_tile[t];
     class_next.assign(classes + 1, 0);
     for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k) ++class_next[colour_of[grown[k]] + 1];
+    class_size.insert(class_size.end(), class_next.begin() + 1, class_next.end());
     class_next[0] = placed;
     for(std::size_t c = 0; c < classes; ++c) class_next[c + 1] += class_next[c];
-    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k)
-    {
-      const std::uint16_t c = colour_of[grown[k]];
-      schedule.colour[class_next[c]] = c;
-      order[class_next[c]++] = grown[k];
-    }
+    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k) order[class_next[colour_of[grown[k]]]++] = grown[k];
     placed += tile_first[t + 1] - tile_first[t];
     schedule.tile_start.push_back(placed);
     schedule.classes_of_tile[i] = std::uint16_t(classes);
@@ -254,6 +254,11 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   reorder_rows(also_apart, order);
   reorder(order);
   Large_array<std::uint32_t>().swap(order);
+  schedule.colour.reserve(n);
+  std::size_t next_class = 0;
+  for(std::size_t i = 0; i < tiles; ++i)
+    for(std::uint16_t c = 0; c < schedule.classes_of_tile[i]; ++c)
+      schedule.colour.insert(schedule.colour.end(), class_size[next_class++], c);
   return schedule;
 }
 
