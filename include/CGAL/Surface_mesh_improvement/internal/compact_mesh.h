@@ -626,7 +626,7 @@ public:
       r_.shrink_to_fit();
     }
     slot_of_index_.assign(points_.size(), no_slot);
-    index_the_slots();
+    index_the_slots(parallel);
   }
 
   // Gives the free vertices new slots: slot i is the vertex that had slot
@@ -637,7 +637,7 @@ public:
   {
     CGAL_precondition(order.size() == r_.free_vertex.size());
     r_.reorder(order, parallel);
-    index_the_slots();
+    index_the_slots(parallel);
   }
 
   // Makes the vertex of `slot` slide along the curve through vertex indices `a` and `b`.
@@ -942,9 +942,11 @@ private:
 #endif
   }
   // The slot of every free vertex's index (the others keep theirs, `no_slot`).
-  void index_the_slots()
+  // The free vertices are distinct, so each slot writes an entry of its own.
+  void index_the_slots(bool parallel)
   {
-    for(std::size_t slot = 0; slot < r_.free_index.size(); ++slot) slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot);
+    for_each_index(r_.free_index.size(), parallel,
+                   [&](std::size_t slot) { slot_of_index_[r_.free_index[slot]] = std::uint32_t(slot); });
   }
   void drop_corner_starts_if_uniform()
   {

@@ -224,31 +224,35 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
   for(std::size_t t = 0; t < tiles; ++t) by_round[t] = std::uint32_t(t);
   std::stable_sort(by_round.begin(), by_round.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return round_of[a] < round_of[b]; });
-  Large_array<std::uint32_t> order(n);
   schedule.classes_of_tile.assign(tiles, 0);
-  // The slots of every class, tile after tile in the new order (a few per
-  // tile): the colours by new slot follow from them once the records are
-  // copied, so that they are not held while the copies are (issue 6: the
-  // peak memory of a call).
-  Large_array<std::uint32_t> class_size;
-  boost::container::small_vector<std::uint32_t, 32> class_next; // where the next slot of each class goes
-  std::uint32_t placed = 0;
+  // Where each tile goes, and where its class sizes go in `class_size`: the
+  // slots of every class, tile after tile in the new order (a few per tile).
+  // The colours by new slot follow from them once the records are copied, so
+  // that they are not held while the copies are (issue 6: the peak memory of
+  // a call).
+  Large_array<std::uint32_t> class_size_first(1, 0);
   for(std::size_t i = 0; i < tiles; ++i)
   {
     const std::uint32_t t = by_round[i];
-    const std::size_t classes = grown_tiles.classes_of_tile[t];
-    class_next.assign(classes + 1, 0);
-    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k) ++class_next[colour_of[grown[k]] + 1];
-    class_size.insert(class_size.end(), class_next.begin() + 1, class_next.end());
-    class_next[0] = placed;
-    for(std::size_t c = 0; c < classes; ++c) class_next[c + 1] += class_next[c];
-    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k) order[class_next[colour_of[grown[k]]]++] = grown[k];
-    placed += tile_first[t + 1] - tile_first[t];
-    schedule.tile_start.push_back(placed);
-    schedule.classes_of_tile[i] = std::uint16_t(classes);
-    schedule.classes = (std::max)(schedule.classes, classes);
+    schedule.tile_start.push_back(schedule.tile_start.back() + (tile_first[t + 1] - tile_first[t]));
+    schedule.classes_of_tile[i] = grown_tiles.classes_of_tile[t];
+    schedule.classes = (std::max)(schedule.classes, std::size_t(schedule.classes_of_tile[i]));
+    class_size_first.push_back(class_size_first.back() + schedule.classes_of_tile[i]);
     if(i + 1 == tiles || round_of[by_round[i + 1]] != round_of[t]) schedule.round_start.push_back(std::uint32_t(i + 1));
   }
+  // Each tile's slots, class by class (a counting sort), tile by tile in
+  // parallel: a tile writes its own ranges only.
+  Large_array<std::uint32_t> order(n), class_size(class_size_first.back());
+  for_each_index(tiles, parallel, 1, [&](std::size_t i) {
+    const std::uint32_t t = by_round[i];
+    const std::size_t classes = schedule.classes_of_tile[i];
+    boost::container::small_vector<std::uint32_t, 32> class_next(classes + 1, 0); // where the next slot of each class goes
+    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k) ++class_next[colour_of[grown[k]] + 1];
+    std::copy(class_next.begin() + 1, class_next.end(), class_size.begin() + class_size_first[i]);
+    class_next[0] = schedule.tile_start[i];
+    for(std::size_t c = 0; c < classes; ++c) class_next[c + 1] += class_next[c];
+    for(std::size_t k = tile_first[t]; k < tile_first[t + 1]; ++k) order[class_next[colour_of[grown[k]]]++] = grown[k];
+  });
   grown_tiles = Visit_tiles(); // given back before the records are copied
   cm.reorder_free_vertices(order, parallel);
   reorder_rows(also_apart, order);
