@@ -26,3 +26,12 @@ endif()
 # The paper's experiments (tables and figures of Sections 4 and 5): see benchmark/paper/.
 add_subdirectory(paper)
 add_subdirectory(features)
+
+# The driver of scripts/compare.sh, which builds it against two revisions of include/.
+# Built here with this tree's headers on both sides, so that it keeps compiling
+# (the namespace of side B renamed, as the script does).
+add_executable(compare_driver compare/compare_driver.cpp compare/compare_side.cpp compare/compare_side_b.cpp)
+target_link_libraries(compare_driver PRIVATE CGAL::Surface_mesh_improvement)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(compare_driver PRIVATE CGAL::TBB_support)
+endif()
