@@ -87,6 +87,13 @@ std::size_t fan_batch_valence(const Compact& cm, std::size_t slot)
 namespace fan_batch {
 #define CGAL_SMI_AVX2_HELPER __attribute__((target("avx2"), always_inline)) inline
 CGAL_SMI_AVX2_HELPER __m256d load(const double* a) { return _mm256_load_pd(a); }
+// The x, y and z of the four lanes' vectors `v` into to[0], to[1] and to[2], a register each.
+CGAL_SMI_AVX2_HELPER void store_by_coordinate(double (*to)[4], const Vec3* v)
+{
+  _mm256_store_pd(to[0], _mm256_set_pd(v[3].x, v[2].x, v[1].x, v[0].x));
+  _mm256_store_pd(to[1], _mm256_set_pd(v[3].y, v[2].y, v[1].y, v[0].y));
+  _mm256_store_pd(to[2], _mm256_set_pd(v[3].z, v[2].z, v[1].z, v[0].z));
+}
 CGAL_SMI_AVX2_HELPER __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
 CGAL_SMI_AVX2_HELPER __m256d sub(__m256d a, __m256d b) { return _mm256_sub_pd(a, b); }
 CGAL_SMI_AVX2_HELPER __m256d mul(__m256d a, __m256d b) { return _mm256_mul_pd(a, b); }
@@ -129,34 +136,36 @@ __attribute__((target("avx2"))) void visit_trapezium_fans(Compact& cm, const std
   alignas(32) double N[K_max][3][L]; // the reference normal of each star face
   alignas(32) double Q[K_max][L];    // the cached quality of each star face
   std::uint32_t self[L], rotations[L];
+  const std::uint32_t* ring[L];
   const std::uint32_t* star[L];
   for(std::size_t l = 0; l < L; ++l)
   {
     const std::uint32_t slot = slots[l < vertices ? l : 0];
     self[l] = cm.free_index(slot);
-    const Vec3 p = cm.point(self[l]);
-    P[0][0][l] = p.x;
-    P[0][1][l] = p.y;
-    P[0][2][l] = p.z;
-    const Index_span ring = cm.ring(slot);
+    ring[l] = cm.ring(slot).begin();
+    star[l] = cm.star(slot).begin();
+    rotations[l] = cm.star_places(slot).rotations;
+  }
+  // Place by place, the four lanes' values go into a register each, then
+  // into the arrays: written lane by lane, each vector read of the arrays
+  // waited for four stores that it could not take its value from (issue 6:
+  // the gathering was most of the batch).
+  {
+    Vec3 v[L];
+    for(std::size_t l = 0; l < L; ++l) v[l] = cm.point(self[l]);
+    store_by_coordinate(P[0], v);
     for(std::size_t i = 0; i < k; ++i)
     {
-      const Vec3 q = cm.point(ring[i]);
-      P[i + 1][0][l] = q.x;
-      P[i + 1][1][l] = q.y;
-      P[i + 1][2][l] = q.z;
+      for(std::size_t l = 0; l < L; ++l) v[l] = cm.point(ring[l][i]);
+      store_by_coordinate(P[i + 1], v);
     }
-    star[l] = cm.star(slot).begin();
     for(std::size_t j = 0; j < k; ++j)
     {
-      const std::uint32_t f = star[l][j];
-      const Vec3 n = reference[f];
-      N[j][0][l] = n.x;
-      N[j][1][l] = n.y;
-      N[j][2][l] = n.z;
-      Q[j][l] = quality[f];
+      for(std::size_t l = 0; l < L; ++l) v[l] = Vec3(reference[star[l][j]]);
+      store_by_coordinate(N[j], v);
+      _mm256_store_pd(Q[j], _mm256_set_pd(quality[star[3][j]], quality[star[2][j]], quality[star[1][j]],
+                                          quality[star[0][j]]));
     }
-    rotations[l] = cm.star_places(slot).rotations;
   }
 
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), half = _mm256_set1_pd(0.5);
