@@ -513,6 +513,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     std::uint32_t since = 0;   // the sweep of the visit that moved nothing; 0 when not settled
     std::uint16_t bounded = 0; // how many tries the bounds refused in it (a visit makes at most a few hundred)
     std::int8_t outcome = 0;   // what that visit returned (0 or -1)
+    std::uint8_t batch_valence = 0; // fan_batch_valence() of the slot, when batches run (else 0)
   };
   Large_array<Settled> settled(may_skip ? n_free : 0);
   std::uint32_t sweep = 0; // the last class sweep of the previous round, from 0
@@ -804,6 +805,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
               settings.acceptance == Acceptance::STRICT && settings.step_halvings == 0 &&
               settings.step_extensions == 0 && !settings.centroid_fallback && !bound_deviation && !bound_normals &&
               creases.empty();
+  // Which slots a batch can visit, worked out once per call: the batching
+  // loop below asks for every visit (issue 6: a few per cent of a pass).
+  if(batches)
+    for_each_index(n_free, settings.parallel,
+                   [&](std::size_t slot) { settled[slot].batch_valence = std::uint8_t(fan_batch_valence(cm, slot)); });
   // The vertices of one class sweep waiting for a batch, by valence.
   struct Waiting_fans
   {
@@ -887,7 +893,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           current = c;
         }
         const std::uint32_t now = sweep + std::uint32_t(c) + 1;
-        const std::size_t k = fan_batch_valence(cm, slot);
+        const std::size_t k = settled[slot].batch_valence;
         int outcome;
         if(k != 0 && !settled_outcome(slot, b, outcome))
         {

@@ -49,7 +49,8 @@ inline std::size_t visit_tile_size(std::size_t n)
 // memory, the cache holds them from one class sweep to the next, and a sweep
 // reads its slots one after the other. (With the slots of a tile in the order
 // it grew, every sweep scanned the colours of the whole tile for those of its
-// class, and about one slot in two missed the branch predictor: issue 6.)
+// class, a branch on the colour of every slot with no pattern to predict:
+// issue 6.)
 // Threads synchronise once per round (with a progress callback, once per
 // block of tiles) rather than once per class.
 // (Colour classes of the whole mesh, before, read every record of the mesh
