@@ -806,7 +806,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
               settings.step_extensions == 0 && !settings.centroid_fallback && !bound_deviation && !bound_normals &&
               creases.empty();
   // Which slots a batch can visit, worked out once per call: the batching
-  // loop below asks for every visit (issue 6: a few per cent of a pass).
+  // loop below asks for every visit (issue 6: about 1 % of a call at 12,977
+  // vertices).
   if(batches)
     for_each_index(n_free, settings.parallel,
                    [&](std::size_t slot) { settled[slot].batch_valence = std::uint8_t(fan_batch_valence(cm, slot)); });

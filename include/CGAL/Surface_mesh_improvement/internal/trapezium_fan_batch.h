@@ -149,7 +149,8 @@ __attribute__((target("avx2"))) void visit_trapezium_fans(Compact& cm, const std
   // Place by place, the four lanes' values go into a register each, then
   // into the arrays: written lane by lane, each vector read of the arrays
   // waited for four stores that it could not take its value from (issue 6:
-  // the gathering was most of the batch).
+  // `perf` put about a quarter of the batch on these first loads; a call
+  // took about 3 % less at 828,673 vertices with the registers).
   {
     Vec3 v[L];
     for(std::size_t l = 0; l < L; ++l) v[l] = cm.point(self[l]);

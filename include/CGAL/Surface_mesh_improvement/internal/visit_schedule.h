@@ -123,9 +123,9 @@ struct Visit_tiles
 
 // Grows the tiles breadth-first, on one thread: each step depends on the
 // ones before. It only reads `cm`, so that the engine can run it beside the
-// reference normals (issue 6: about 0.03 s at 828,673 vertices, on one thread
-// in a set-up that otherwise runs on all). `tile_size` 0 stands for
-// visit_tile_size(n).
+// reference normals (issue 6: the growth alone took 0.04 to 0.05 s at 828,673
+// vertices, on one thread in a set-up that otherwise runs on all).
+// `tile_size` 0 stands for visit_tile_size(n).
 //
 // Each tile takes its round as soon as it is grown: the greedy colour, in
 // tile order, apart from the rounds of the tiles grown before it that hold a
@@ -200,13 +200,13 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
 }
 
 // Builds the schedule of the free vertices of `cm` from `grown_tiles`, the
-// tiles and rounds grow_visit_tiles() gave for the same records and
-// `also_apart`, and gives
-// the vertices their new slots (see Visit_schedule): `cm`'s records and
-// `also_apart` (per slot; may be empty) are reordered, and `reorder(order)`
-// is called for the caller's own per-slot data, new slot i being old slot
-// order[i]. Deterministic: it depends on the records of `cm` only, not on
-// `parallel` (whether the steps that allow it run on all TBB threads).
+// tiles, rounds and classes grow_visit_tiles() gave for the same records and
+// `also_apart`, and gives the vertices their new slots (see Visit_schedule):
+// `cm`'s records and `also_apart` (per slot; may be empty) are reordered, and
+// `reorder(order)` is called for the caller's own per-slot data, new slot i
+// being old slot order[i]. Deterministic: it depends on the records of `cm`
+// only, not on `parallel` (whether the steps that allow it run on all TBB
+// threads).
 template <class Compact, class Reorder>
 Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uint32_t>>& also_apart, Visit_tiles grown_tiles,
                                    const Reorder& reorder, bool parallel = false)
