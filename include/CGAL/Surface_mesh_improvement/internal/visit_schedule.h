@@ -116,7 +116,6 @@ struct Visit_tiles
   Large_array<std::uint32_t> grown;           // the slots tile by tile, each tile in the order it was reached
   Large_array<std::uint32_t> tile_first{0};   // tile t is grown[tile_first[t] .. tile_first[t + 1])
   Large_array<std::uint32_t> round_of;        // per tile
-  std::size_t rounds = 0;
   Large_array<std::uint16_t> colour;          // per slot: its class within its tile
   Large_array<std::uint16_t> classes_of_tile; // per tile
 };
@@ -158,12 +157,13 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
   grown.reserve(n);
   boost::container::small_vector<char, 32> taken_round; // by the earlier neighbours of the tile growing
   boost::container::small_vector<char, 32> taken_colour; // by the neighbours of the vertex being coloured
+  std::size_t rounds = 0;
   for(std::size_t seed = 0; seed < n; ++seed)
   {
     if(tile_of[seed] != none) continue;
     const std::uint32_t tile = std::uint32_t(tile_first.size() - 1);
     const std::size_t first = grown.size();
-    taken_round.assign(result.rounds + 1, 0);
+    taken_round.assign(rounds + 1, 0);
     std::size_t classes = 1;
     tile_of[seed] = tile;
     grown.push_back(std::uint32_t(seed));
@@ -192,7 +192,7 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
     std::uint32_t r = 0;
     while(taken_round[r]) ++r;
     round_of.push_back(r);
-    result.rounds = (std::max)(result.rounds, std::size_t(r) + 1);
+    rounds = (std::max)(rounds, std::size_t(r) + 1);
     result.classes_of_tile.push_back(std::uint16_t(classes));
     tile_first.push_back(std::uint32_t(grown.size()));
   }
