@@ -37,6 +37,16 @@ class Surface_mesh; // (see Working_points)
 namespace Surface_mesh_improvement {
 namespace internal {
 
+// A hint to the processor that the cache line at `p` will be read soon.
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 // A read-only view on a contiguous slice of an index array.
 struct Index_span
 {
@@ -677,12 +687,22 @@ public:
   // A hint to the processor that corners_of(f) will be read soon.
   void prefetch_corners_of(std::uint32_t f) const
   {
-#if defined(__GNUC__) || defined(__clang__)
-    __builtin_prefetch(uniform_degree_ != 0 ? corner_.data() + std::size_t(uniform_degree_) * f
-                                            : static_cast<const std::uint32_t*>(corner_start_.data() + f));
-#else
-    (void)f;
-#endif
+    prefetch(uniform_degree_ != 0 ? corner_.data() + std::size_t(uniform_degree_) * f
+                                  : static_cast<const std::uint32_t*>(corner_start_.data() + f));
+  }
+  // Hints for a walk over the rings in an order of their own (the growth of
+  // the visiting tiles, breadth-first): a few slots ahead, the start of the
+  // row of ring(slot); nearer, once that start has arrived, the row; nearer
+  // still, once the row has, the slots of its vertices (slot_of_index()).
+  // Each is the address of the next, so that hints given all at once for one
+  // slot would wait for one another (issue 6: on a large mesh the growth
+  // waited on these loads, one after the other).
+  void prefetch_ring_start(std::uint32_t slot) const { prefetch(r_.ring.start.data() + slot); }
+  void prefetch_ring(std::uint32_t slot) const { prefetch(r_.ring.values.data() + r_.ring.start[slot]); }
+  void prefetch_slots_of_ring(std::uint32_t slot) const
+  {
+    if(slot_of_index_.empty()) return;
+    for(std::uint32_t w : ring(slot)) prefetch(slot_of_index_.data() + w);
   }
   Vec3 point(std::uint32_t i) const { return points_.read(i); }
   void set_point(std::uint32_t i, const Vec3& p) { points_.write(i, p); }

@@ -169,6 +169,13 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
     grown.push_back(std::uint32_t(seed));
     for(std::size_t next = first; next < grown.size(); ++next)
     {
+      // The rings of the vertices waiting in line are read soon: their loads
+      // start now, in steps (see Compact_mesh::prefetch_ring_start()), while
+      // this one's neighbours are taken. (At 828,673 vertices on one thread
+      // the growth took 0.043 s without, 0.030 to 0.032 s with them.)
+      if(next + 16 < grown.size()) cm.prefetch_ring_start(grown[next + 16]);
+      if(next + 8 < grown.size()) cm.prefetch_ring(grown[next + 8]);
+      if(next + 4 < grown.size()) cm.prefetch_slots_of_ring(grown[next + 4]);
       taken_colour.assign(classes + 1, 0);
       for_each_free_neighbour(cm, also_apart, grown[next], [&](std::uint32_t other) {
         const std::uint32_t other_tile = tile_of[other];
