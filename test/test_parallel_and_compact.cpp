@@ -19,6 +19,7 @@
 
 #include <boost/property_map/property_map.hpp>
 #include <CGAL/boost/graph/copy_face_graph.h>
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <list>
@@ -379,6 +380,9 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
       EXPECT_EQ(in_parallel.colour, schedule.colour) << name;
       EXPECT_EQ(in_parallel.classes_of_tile, schedule.classes_of_tile) << name;
       EXPECT_EQ(in_parallel.classes, schedule.classes) << name;
+      EXPECT_EQ(in_parallel.later_start, schedule.later_start) << name;
+      EXPECT_EQ(in_parallel.later_neighbour, schedule.later_neighbour) << name;
+      EXPECT_EQ(in_parallel.earlier_neighbours, schedule.earlier_neighbours) << name;
       for(std::size_t slot = 0; slot < n; ++slot)
       {
         ASSERT_EQ(other.free_vertex(slot), cm.free_vertex(slot)) << name;
@@ -535,6 +539,48 @@ TEST(CompactEngine, VisitScheduleMovesTheRecordsAndKeepsConcurrentVisitsApart)
           if(tile_of[a] == tile_of[b]) ASSERT_NE(schedule.colour[a], schedule.colour[b]) << name << ": one class shares a face";
         }
     }
+
+    // The tiles' dependencies: each later neighbour is in a later round, is
+    // listed once, and the counts of earlier neighbours agree with the lists...
+    const std::size_t tiles = schedule.number_of_tiles();
+    ASSERT_EQ(schedule.later_start.size(), tiles + 1) << name;
+    ASSERT_EQ(schedule.earlier_neighbours.size(), tiles) << name;
+    std::vector<std::vector<std::uint32_t>> later(tiles);
+    std::vector<std::uint32_t> earlier_count(tiles, 0);
+    std::size_t links = 0;
+    for(std::size_t t = 0; t < tiles; ++t)
+      for(std::uint32_t k = schedule.later_start[t]; k < schedule.later_start[t + 1]; ++k)
+      {
+        const std::uint32_t u = schedule.later_neighbour[k];
+        ASSERT_LT(u, tiles) << name;
+        ASSERT_GT(round_of[schedule.tile_start[u]], round_of[schedule.tile_start[t]]) << name;
+        ASSERT_EQ(std::count(later[t].begin(), later[t].end(), u), 0) << name << ": a neighbour listed twice";
+        later[t].push_back(u);
+        ++earlier_count[u];
+        ++links;
+      }
+    for(std::size_t t = 0; t < tiles; ++t) ASSERT_EQ(schedule.earlier_neighbours[t], earlier_count[t]) << name;
+    // ... and every two tiles holding a vertex and one of its neighbours (its
+    // ring, and what it reads beyond) are linked, so that the later one waits.
+    std::size_t linked_pairs_seen = 0;
+    for(std::size_t slot = 0; slot < n; ++slot)
+    {
+      std::vector<std::uint32_t> neighbours;
+      for(std::uint32_t w : cm.ring(slot)) neighbours.push_back(cm.slot_of_index(w));
+      if(!apart.empty())
+        for(std::uint32_t w : apart[slot]) neighbours.push_back(cm.slot_of_index(w));
+      for(std::uint32_t other : neighbours)
+      {
+        if(other == Compact::no_slot || tile_of[other] == tile_of[slot]) continue;
+        const std::size_t a = tile_of[slot], b = tile_of[other];
+        const std::size_t first = round_of[slot] < round_of[other] ? a : b, then = first == a ? b : a;
+        ASSERT_EQ(std::count(later[first].begin(), later[first].end(), std::uint32_t(then)), 1)
+          << name << ": neighbouring tiles " << first << " and " << then << " not linked";
+        ++linked_pairs_seen;
+      }
+    }
+    EXPECT_GT(links, 0u) << name;
+    EXPECT_GT(linked_pairs_seen, 0u) << name;
   }
 }
 

@@ -22,6 +22,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 #endif
 
 #include <algorithm>
@@ -867,16 +868,26 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       }
   };
 
+  // The round of each tile, and how many of its earlier neighbours a tile
+  // still waits for in the current pass (see below).
+  Large_array<std::uint32_t> tile_round(schedule.number_of_tiles());
+  for(std::size_t r = 0; r < schedule.number_of_rounds(); ++r)
+    for(std::size_t t = schedule.round_start[r]; t < schedule.round_start[r + 1]; ++t) tile_round[t] = std::uint32_t(r);
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<std::atomic<std::uint32_t>[]> waiting_for(new std::atomic<std::uint32_t>[schedule.number_of_tiles()]);
+#endif
+
   const double total_work = double(settings.number_of_iterations) * double(n_free);
   for(std::size_t pass = 0; pass < settings.number_of_iterations && !report.interrupted; ++pass)
   {
     std::size_t moved = 0, rejected = 0, visited = 0, visited_at_last_call = 0;
-    // Tile t of the current round, class after class.
-    auto run_tile = [&](std::size_t t, std::size_t& m, std::size_t& x, std::size_t& h, std::size_t& b) {
+    // Tile t, class after class; `before` is the last class sweep of the round before its round.
+    auto run_tile = [&](std::size_t t, std::uint32_t before, std::size_t& m, std::size_t& x, std::size_t& h,
+                        std::size_t& b) {
       if(!batches)
       {
         schedule.for_each_in_tile(t, [&](std::uint32_t slot, std::uint16_t c) {
-          const int outcome = visit(slot, sweep + std::uint32_t(c) + 1, h, b);
+          const int outcome = visit(slot, before + std::uint32_t(c) + 1, h, b);
           m += outcome > 0;
           x += outcome < 0;
         });
@@ -890,10 +901,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       schedule.for_each_in_tile(t, [&](std::uint32_t slot, std::uint16_t c) {
         if(c != current)
         {
-          visit_rest(waiting, sweep + std::uint32_t(current) + 1, m, x, h, b);
+          visit_rest(waiting, before + std::uint32_t(current) + 1, m, x, h, b);
           current = c;
         }
-        const std::uint32_t now = sweep + std::uint32_t(c) + 1;
+        const std::uint32_t now = before + std::uint32_t(c) + 1;
         const std::size_t k = settled[slot].batch_valence;
         int outcome;
         if(k != 0 && !settled_outcome(slot, b, outcome))
@@ -906,8 +917,49 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         m += outcome > 0;
         x += outcome < 0;
       });
-      visit_rest(waiting, sweep + std::uint32_t(current) + 1, m, x, h, b);
+      visit_rest(waiting, before + std::uint32_t(current) + 1, m, x, h, b);
     };
+#ifdef CGAL_LINKED_WITH_TBB
+    // Without a callback to call between blocks of tiles, a tile starts as
+    // soon as its neighbours of earlier rounds are done, rather than once
+    // every tile of the rounds before its own is (issue 6: at 12,977 vertices,
+    // six rounds of about 0.2 ms of work each on one thread, and a round's
+    // last tiles kept a thread waiting for the other at every one). Tiles
+    // that are not neighbours share no data: a tile's visits read and write
+    // the patches of its vertices (positions, star qualities, move stamps),
+    // whose vertices are in it or in a neighbouring tile. So every visit sees
+    // what it sees when the rounds run one after the other: the same result.
+    if(parallel && !settings.callback && schedule.number_of_rounds() > 1)
+    {
+      std::atomic<std::size_t> moved_here(0), rejected_here(0), halved_here(0), bounded_here(0);
+      for(std::size_t t = 0; t < schedule.number_of_tiles(); ++t)
+        waiting_for[t].store(schedule.earlier_neighbours[t], std::memory_order_relaxed);
+      tbb::task_group group;
+      std::function<void(std::uint32_t)> run_then_release = [&](std::uint32_t t) {
+        std::size_t m = 0, x = 0, h = 0, b = 0;
+        run_tile(t, sweep + tile_round[t] * std::uint32_t(schedule.classes), m, x, h, b);
+        moved_here += m;
+        rejected_here += x;
+        halved_here += h;
+        bounded_here += b;
+        for(std::uint32_t k = schedule.later_start[t]; k < schedule.later_start[t + 1]; ++k)
+        {
+          const std::uint32_t next = schedule.later_neighbour[k];
+          if(waiting_for[next].fetch_sub(1, std::memory_order_acq_rel) == 1)
+            group.run([&run_then_release, next]() { run_then_release(next); });
+        }
+      };
+      for(std::uint32_t t = 0; t < schedule.number_of_tiles(); ++t)
+        if(schedule.earlier_neighbours[t] == 0) group.run([&run_then_release, t]() { run_then_release(t); });
+      group.wait();
+      moved += moved_here;
+      rejected += rejected_here;
+      report.moves_after_step_halving += halved_here;
+      report.moves_refused_by_bounds += bounded_here;
+      sweep += std::uint32_t(schedule.number_of_rounds() * schedule.classes);
+    }
+    else
+#endif
     for(std::size_t round = 0; round < schedule.number_of_rounds() && !report.interrupted; ++round)
     {
       // The round's tiles, in blocks of about callback_block_size visits when
@@ -927,7 +979,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
           std::atomic<std::size_t> moved_here(0), rejected_here(0), halved_here(0), bounded_here(0);
           tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1), [&](const tbb::blocked_range<std::size_t>& r) {
             std::size_t m = 0, x = 0, h = 0, b = 0;
-            for(std::size_t t = r.begin(); t != r.end(); ++t) run_tile(t, m, x, h, b);
+            for(std::size_t t = r.begin(); t != r.end(); ++t) run_tile(t, sweep, m, x, h, b);
             moved_here += m;
             rejected_here += x;
             halved_here += h;
@@ -940,7 +992,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         }
         else
 #endif
-          for(std::size_t t = first; t < last; ++t) run_tile(t, moved, rejected, halved, bounded);
+          for(std::size_t t = first; t < last; ++t) run_tile(t, sweep, moved, rejected, halved, bounded);
         report.moves_after_step_halving += halved;
         report.moves_refused_by_bounds += bounded;
         visited += schedule.tile_start[last] - schedule.tile_start[first];

@@ -67,6 +67,14 @@ struct Visit_schedule
   Large_array<std::uint16_t> colour;
   Large_array<std::uint16_t> classes_of_tile; // how many classes each tile has
   std::size_t classes = 0;                     // the most classes of a tile
+  // The tiles next to each tile (a vertex of one in the ring, or in
+  // `also_apart`, of a vertex of the other) in later rounds: tile t's are
+  // later_neighbour[later_start[t] .. later_start[t + 1]). earlier_neighbours[t]
+  // counts those in earlier rounds. Tiles of one round are never next to each
+  // other. A tile may run as soon as those of its earlier neighbours have:
+  // the other tiles touch none of its data (see run_tiles_by_dependencies()).
+  Large_array<std::uint32_t> later_start{0}, later_neighbour;
+  Large_array<std::uint32_t> earlier_neighbours;
 
   std::size_t number_of_tiles() const { return tile_start.size() - 1; }
   std::size_t number_of_rounds() const { return round_start.size() - 1; }
@@ -118,6 +126,8 @@ struct Visit_tiles
   Large_array<std::uint32_t> round_of;        // per tile
   Large_array<std::uint16_t> colour;          // per slot: its class within its tile
   Large_array<std::uint16_t> classes_of_tile; // per tile
+  // Tile t is next to the tiles grown before it of earlier[earlier_start[t] .. earlier_start[t + 1]).
+  Large_array<std::uint32_t> earlier_start{0}, earlier;
 };
 
 // Grows the tiles breadth-first, on one thread: each step depends on the
@@ -157,11 +167,13 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
   grown.reserve(n);
   boost::container::small_vector<char, 32> taken_round; // by the earlier neighbours of the tile growing
   boost::container::small_vector<char, 32> taken_colour; // by the neighbours of the vertex being coloured
+  Large_array<std::uint32_t> listed_by; // per tile: the last tile that listed it as an earlier neighbour
   std::size_t rounds = 0;
   for(std::size_t seed = 0; seed < n; ++seed)
   {
     if(tile_of[seed] != none) continue;
     const std::uint32_t tile = std::uint32_t(tile_first.size() - 1);
+    listed_by.push_back(none);
     const std::size_t first = grown.size();
     taken_round.assign(rounds + 1, 0);
     std::size_t classes = 1;
@@ -184,7 +196,14 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
           if(colour[other] != no_colour) taken_colour[colour[other]] = 1;
         }
         else if(other_tile != none)
+        {
           taken_round[round_of[other_tile]] = 1;
+          if(listed_by[other_tile] != tile)
+          {
+            listed_by[other_tile] = tile;
+            result.earlier.push_back(other_tile);
+          }
+        }
         else if(grown.size() - first < tile_size)
         {
           tile_of[other] = tile;
@@ -202,6 +221,7 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
     rounds = (std::max)(rounds, std::size_t(r) + 1);
     result.classes_of_tile.push_back(std::uint16_t(classes));
     tile_first.push_back(std::uint32_t(grown.size()));
+    result.earlier_start.push_back(std::uint32_t(result.earlier.size()));
   }
   return result;
 }
@@ -247,6 +267,34 @@ Visit_schedule make_visit_schedule(Compact& cm, std::vector<std::vector<std::uin
     schedule.classes = (std::max)(schedule.classes, std::size_t(schedule.classes_of_tile[i]));
     class_size_first.push_back(class_size_first.back() + schedule.classes_of_tile[i]);
     if(i + 1 == tiles || round_of[by_round[i + 1]] != round_of[t]) schedule.round_start.push_back(std::uint32_t(i + 1));
+  }
+  // The neighbouring tiles in the new order of the tiles, from the earlier
+  // ones each tile met while it grew: of two neighbours, the one of the later
+  // round waits for the other.
+  {
+    Large_array<std::uint32_t> new_of(tiles);
+    for(std::size_t i = 0; i < tiles; ++i) new_of[by_round[i]] = std::uint32_t(i);
+    schedule.earlier_neighbours.assign(tiles, 0);
+    Large_array<std::uint32_t> later_count(tiles + 1, 0);
+    const auto for_each_pair = [&](const auto& body) { // body(first, then), by new index
+      for(std::size_t t = 0; t < tiles; ++t)
+        for(std::uint32_t k = grown_tiles.earlier_start[t]; k < grown_tiles.earlier_start[t + 1]; ++k)
+        {
+          const std::uint32_t e = grown_tiles.earlier[k];
+          if(round_of[e] < round_of[t])
+            body(new_of[e], new_of[t]);
+          else
+            body(new_of[t], new_of[e]);
+        }
+    };
+    for_each_pair([&](std::uint32_t first, std::uint32_t then) {
+      ++later_count[first + 1];
+      ++schedule.earlier_neighbours[then];
+    });
+    for(std::size_t i = 0; i < tiles; ++i) later_count[i + 1] += later_count[i];
+    schedule.later_start = later_count;
+    schedule.later_neighbour.resize(later_count[tiles]);
+    for_each_pair([&](std::uint32_t first, std::uint32_t then) { schedule.later_neighbour[later_count[first]++] = then; });
   }
   // Each tile's slots, class by class (a counting sort), tile by tile in
   // parallel: a tile writes its own ranges only.
