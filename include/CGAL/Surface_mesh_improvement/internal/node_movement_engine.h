@@ -922,13 +922,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 #ifdef CGAL_LINKED_WITH_TBB
     // Without a callback to call between blocks of tiles, a tile starts as
     // soon as its neighbours of earlier rounds are done, rather than once
-    // every tile of the rounds before its own is (issue 6: at 12,977 vertices,
-    // six rounds of about 0.2 ms of work each on one thread, and a round's
-    // last tiles kept a thread waiting for the other at every one). Tiles
-    // that are not neighbours share no data: a tile's visits read and write
-    // the patches of its vertices (positions, star qualities, move stamps),
-    // whose vertices are in it or in a neighbouring tile. So every visit sees
-    // what it sees when the rounds run one after the other: the same result.
+    // every tile of the rounds before its own is: a thread that has finished
+    // its tiles of a round need not wait for the other's last one (issue 6:
+    // on 2 threads, calls about 1 % faster at 12,977 to 828,673 vertices).
+    // Tiles that are not neighbours share no data: a tile's visits read and
+    // write the patches of its vertices (positions, star qualities, move
+    // stamps), whose vertices are in it or in a neighbouring tile. So every
+    // visit sees what it sees when the rounds run one after the other: the
+    // same result.
     if(parallel && !settings.callback && schedule.number_of_rounds() > 1)
     {
       std::atomic<std::size_t> moved_here(0), rejected_here(0), halved_here(0), bounded_here(0);

@@ -51,8 +51,9 @@ inline std::size_t visit_tile_size(std::size_t n)
 // it grew, every sweep scanned the colours of the whole tile for those of its
 // class, a branch on the colour of every slot with no pattern to predict:
 // issue 6.)
-// Threads synchronise once per round (with a progress callback, once per
-// block of tiles) rather than once per class.
+// Threads synchronise once per pass, a tile waiting only for its neighbouring
+// tiles of earlier rounds (with a progress callback, once per block of tiles,
+// the rounds in turn), rather than once per class.
 // (Colour classes of the whole mesh, before, read every record of the mesh
 // once per class, most of them a cache miss on a large mesh: issue 6.)
 struct Visit_schedule
@@ -71,8 +72,8 @@ struct Visit_schedule
   // `also_apart`, of a vertex of the other) in later rounds: tile t's are
   // later_neighbour[later_start[t] .. later_start[t + 1]). earlier_neighbours[t]
   // counts those in earlier rounds. Tiles of one round are never next to each
-  // other. A tile may run as soon as those of its earlier neighbours have:
-  // the other tiles touch none of its data (see run_tiles_by_dependencies()).
+  // other. A tile may run as soon as its earlier neighbours have: the other
+  // tiles touch none of its data (the engine's passes, move_nodes()).
   Large_array<std::uint32_t> later_start{0}, later_neighbour;
   Large_array<std::uint32_t> earlier_neighbours;
 
