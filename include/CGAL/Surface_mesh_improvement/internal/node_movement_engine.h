@@ -868,13 +868,17 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       }
   };
 
-  // The round of each tile, and how many of its earlier neighbours a tile
-  // still waits for in the current pass (see below).
-  Large_array<std::uint32_t> tile_round(schedule.number_of_tiles());
-  for(std::size_t r = 0; r < schedule.number_of_rounds(); ++r)
-    for(std::size_t t = schedule.round_start[r]; t < schedule.round_start[r + 1]; ++t) tile_round[t] = std::uint32_t(r);
 #ifdef CGAL_LINKED_WITH_TBB
-  std::unique_ptr<std::atomic<std::uint32_t>[]> waiting_for(new std::atomic<std::uint32_t>[schedule.number_of_tiles()]);
+  // Whether the passes run their tiles by dependencies (see below); then the
+  // round of each tile, and how many of its earlier neighbours a tile still
+  // waits for in the current pass.
+  const bool by_dependencies = parallel && !settings.callback && schedule.number_of_rounds() > 1;
+  Large_array<std::uint32_t> tile_round(by_dependencies ? schedule.number_of_tiles() : 0);
+  if(by_dependencies)
+    for(std::size_t r = 0; r < schedule.number_of_rounds(); ++r)
+      for(std::size_t t = schedule.round_start[r]; t < schedule.round_start[r + 1]; ++t) tile_round[t] = std::uint32_t(r);
+  std::unique_ptr<std::atomic<std::uint32_t>[]> waiting_for(
+    by_dependencies ? new std::atomic<std::uint32_t>[schedule.number_of_tiles()] : nullptr);
 #endif
 
   const double total_work = double(settings.number_of_iterations) * double(n_free);
@@ -930,7 +934,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     // stamps), whose vertices are in it or in a neighbouring tile. So every
     // visit sees what it sees when the rounds run one after the other: the
     // same result.
-    if(parallel && !settings.callback && schedule.number_of_rounds() > 1)
+    if(by_dependencies)
     {
       std::atomic<std::size_t> moved_here(0), rejected_here(0), halved_here(0), bounded_here(0);
       for(std::size_t t = 0; t < schedule.number_of_tiles(); ++t)
