@@ -25,9 +25,10 @@ smi_experiment_fail() {
   exit 1
 }
 
-# Prints the first comment block of the script that sourced this file.
+# Prints the first comment block of the script that sourced this file (the
+# outermost one of the call stack, whichever function of this file calls this).
 smi_experiment_help() {
-  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[2]}"
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[${#BASH_SOURCE[@]} - 1]}"
 }
 
 smi_experiment_options() {
