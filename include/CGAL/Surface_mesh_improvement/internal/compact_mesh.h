@@ -161,8 +161,20 @@ public:
         in_order = false;
         break;
       }
+      // A triangle's or a quad's corners in one insert: push_back was not
+      // inlined here, a call per corner (issue 6).
+      std::uint32_t few[4];
+      std::size_t degree = 0;
       for(halfedge_descriptor h : halfedges_around_face(halfedge(f, pmesh), pmesh))
-        corner_.push_back(std::uint32_t(get(vim, target(h, pmesh))));
+      {
+        if(degree < 4) few[degree] = std::uint32_t(get(vim, target(h, pmesh)));
+        ++degree;
+      }
+      if(degree <= 4)
+        corner_.insert(corner_.end(), few, few + degree);
+      else
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, pmesh), pmesh))
+          corner_.push_back(std::uint32_t(get(vim, target(h, pmesh))));
       corner_start_.push_back(std::uint32_t(corner_.size()));
     }
     if(in_order && corner_start_.size() == face_count + 1)
@@ -1086,12 +1098,12 @@ private:
         if(ring[a] == ring[b]) return false;
 
     for(halfedge_descriptor h : around) note_curve_edge(h, is_curve_edge, kind);
-    for(std::size_t j = 0; j < n; ++j)
-    {
-      r.ring.values.push_back(ring[j]);
-      r.push_joined(true); // the ring of a triangle fan is its edge neighbours
-      r.star.values.push_back(face_of[j]);
-    }
+    // Row by row rather than entry by entry: push_back was not inlined here,
+    // a call per entry (issue 6).
+    r.ring.values.insert(r.ring.values.end(), ring, ring + n);
+    // The ring of a triangle fan is its edge neighbours (see push_joined()).
+    if(!r.joined_by_edge.empty()) r.joined_by_edge.insert(r.joined_by_edge.end(), n, std::uint8_t(1));
+    r.star.values.insert(r.star.values.end(), face_of, face_of + n);
     r.ring.close_row();
     if(!r.star.start.empty()) r.star.start.push_back(std::uint32_t(r.star.values.size()));
     const std::size_t slot = r.free_vertex.size();
