@@ -16,7 +16,10 @@
 // child process reads MESH, subdivides it S times and runs TD on 1 and on 2
 // threads (each on its own copy of the mesh), at least N times and until about
 // 1 s was measured, keeping the fastest. It measures the time per
-// vertex-iteration and memory (of the first call) in two ways:
+// vertex-iteration, the page faults of the fastest call (minor faults of the
+// whole process during it: memory the call touched for the first time since
+// the kernel gave it, or got back from malloc), and memory (of the first
+// call) in two ways:
 //   - heap: this driver replaces operator new/delete and counts the bytes
 //     live in the heap (malloc_usable_size of every block). The mesh's memory
 //     is the growth of the live bytes from before reading MESH to after the
@@ -152,6 +155,14 @@ double seconds_of(const std::function<void()>& job)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Minor page faults of this process so far (all its threads).
+long minor_faults()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
 double peak_resident_mib()
 {
   rusage usage{};
@@ -237,6 +248,7 @@ void run_td(Mesh& mesh, unsigned threads, unsigned passes)
 struct Scaling_call
 {
   double seconds = -1;        // the fastest of `runs` calls
+  long faults = -1;           // minor page faults during that call
   int runs = 0;
   double extra_heap = -1;     // bytes
   double extra_resident = -1; // bytes, -1 when VmHWM cannot be reset
@@ -263,7 +275,9 @@ Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passe
   const double resident_before = status_bytes("VmRSS:");
   const bool hwm = reset_resident_high_water_mark();
   heap::reset_peak();
+  long faults = minor_faults();
   call.seconds = seconds_of([&] { run_td(result, threads, passes); });
+  call.faults = minor_faults() - faults;
   call.extra_heap = double(heap::peak.load()) - heap_before;
   if(hwm) call.extra_resident = status_bytes("VmHWM:") - resident_before;
   call.runs = 1;
@@ -274,8 +288,14 @@ Scaling_call measured_td_call(const Mesh& mesh, unsigned threads, unsigned passe
   while((total < 1.0 || call.runs < int(repeats)) && call.runs < 50)
   {
     Mesh again = mesh;
+    faults = minor_faults();
     const double t = seconds_of([&] { run_td(again, threads, passes); });
-    call.seconds = std::min(call.seconds, t);
+    faults = minor_faults() - faults;
+    if(t < call.seconds)
+    {
+      call.seconds = t;
+      call.faults = faults;
+    }
     total += t;
     ++call.runs;
   }
@@ -649,22 +669,25 @@ int main(int argc, char** argv)
     std::ostringstream table;
     table << "Scaling: TD with the quality check, " << passes
           << " passes, every size in a fresh child process; the time of a call is the fastest of `runs` calls "
-             "(at least " << repeats << ", on fresh copies, and until about 1 s was measured).\n\n"
-          << "| subdivisions | vertices | faces | TD 1 thread s | runs | ns per vertex-iteration | TD 2 threads s | runs | "
-             "ns per vertex-iteration | 2 threads speed-up | same result | load average (1 min) after |\n"
-          << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+             "(at least " << repeats << ", on fresh copies, and until about 1 s was measured); \"page faults\": the "
+             "minor faults of the process during that call (pages it touched for the first time since the kernel "
+             "gave them to the process).\n\n"
+          << "| subdivisions | vertices | faces | TD 1 thread s | runs | ns per vertex-iteration | page faults | "
+             "TD 2 threads s | runs | ns per vertex-iteration | page faults | 2 threads speed-up | same result | "
+             "load average (1 min) after |\n"
+          << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
     for(const Scaling_row& r : scaling)
     {
       const double vi = r.vertices * passes;
       table << "| " << r.subdivisions << " | " << std::size_t(r.vertices) << " | " << std::size_t(r.faces) << " | "
             << format("%.3f", r.td[0].seconds) << " | " << r.td[0].runs << " | "
-            << format("%.0f", r.td[0].seconds / vi * 1e9) << " | ";
+            << format("%.0f", r.td[0].seconds / vi * 1e9) << " | " << r.td[0].faults << " | ";
       if(r.same_result >= 0)
         table << format("%.3f", r.td[1].seconds) << " | " << r.td[1].runs << " | "
-              << format("%.0f", r.td[1].seconds / vi * 1e9) << " | "
+              << format("%.0f", r.td[1].seconds / vi * 1e9) << " | " << r.td[1].faults << " | "
               << format("%.2f", r.td[0].seconds / r.td[1].seconds) << " | " << (r.same_result ? "yes" : "**no**");
       else
-        table << "n/a | n/a | n/a | n/a | no TBB";
+        table << "n/a | n/a | n/a | n/a | n/a | no TBB";
       table << " | " << format("%.2f", r.load_after) << " |\n";
     }
     table << "\nMemory (MiB) of the same runs (the first call of each). \"mesh\": heap growth while reading and "
