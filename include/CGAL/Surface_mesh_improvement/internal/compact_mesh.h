@@ -390,11 +390,11 @@ public:
         values.swap(to);
       };
       // The row starts in the new order, from the old ones.
+      // (Written by index: push_back was a call per slot here, not inlined.)
       const auto new_starts = [&](const Large_array<std::uint32_t>& starts) {
-        Large_array<std::uint32_t> to;
-        to.reserve(n + 1);
-        to.push_back(0);
-        for(std::uint32_t slot : order) to.push_back(to.back() + starts[slot + 1] - starts[slot]);
+        Large_array<std::uint32_t> to(n + 1);
+        to[0] = 0;
+        for(std::size_t i = 0; i < n; ++i) to[i + 1] = to[i] + starts[order[i] + 1] - starts[order[i]];
         return to;
       };
       // Per-entry arrays, of rows at `from` (the old starts) going to `to` (the new ones).
@@ -473,7 +473,10 @@ public:
           Index_rows& from = p.*rows;
           const std::uint32_t offset = std::uint32_t(to.values.size());
           to.values.insert(to.values.end(), from.values.begin(), from.values.end());
-          for(std::size_t k = 1; k < from.start.size(); ++k) to.start.push_back(offset + from.start[k]);
+          // The row starts after the first, shifted (by index: push_back was a call per row here).
+          const std::size_t at = to.start.size(), rows_here = from.start.empty() ? 0 : from.start.size() - 1;
+          to.start.resize(at + rows_here);
+          for(std::size_t k = 0; k < rows_here; ++k) to.start[at + k] = offset + from.start[k + 1];
           release(from.start);
           release(from.values);
         }

@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
 #include <CGAL/Surface_mesh_improvement/internal/large_array.h>
 
+#include <CGAL/assertions.h>
 #include <boost/container/small_vector.hpp>
 
 #include <algorithm>
@@ -165,7 +166,10 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
   Large_array<std::uint32_t>& round_of = result.round_of;
   Large_array<std::uint16_t>& colour = result.colour;
   colour.assign(n, no_colour);
-  grown.reserve(n);
+  // Every free vertex joins one tile: `grown` is written by index up to
+  // grown_end (push_back was a call per vertex here, not inlined).
+  grown.assign(n, 0);
+  std::size_t grown_end = 0;
   boost::container::small_vector<char, 32> taken_round; // by the earlier neighbours of the tile growing
   boost::container::small_vector<char, 32> taken_colour; // by the neighbours of the vertex being coloured
   Large_array<std::uint32_t> listed_by; // per tile: the last tile that listed it as an earlier neighbour
@@ -175,20 +179,20 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
     if(tile_of[seed] != none) continue;
     const std::uint32_t tile = std::uint32_t(tile_first.size() - 1);
     listed_by.push_back(none);
-    const std::size_t first = grown.size();
+    const std::size_t first = grown_end;
     taken_round.assign(rounds + 1, 0);
     std::size_t classes = 1;
     tile_of[seed] = tile;
-    grown.push_back(std::uint32_t(seed));
-    for(std::size_t next = first; next < grown.size(); ++next)
+    grown[grown_end++] = std::uint32_t(seed);
+    for(std::size_t next = first; next < grown_end; ++next)
     {
       // The rings of the vertices waiting in line are read soon: their loads
       // start now, in steps (see Compact_mesh::prefetch_ring_start()), while
       // this one's neighbours are taken. (At 828,673 vertices on one thread
       // the growth took 0.043 s without, 0.030 to 0.032 s with them.)
-      if(next + 16 < grown.size()) cm.prefetch_ring_start(grown[next + 16]);
-      if(next + 8 < grown.size()) cm.prefetch_ring(grown[next + 8]);
-      if(next + 4 < grown.size()) cm.prefetch_slots_of_ring(grown[next + 4]);
+      if(next + 16 < grown_end) cm.prefetch_ring_start(grown[next + 16]);
+      if(next + 8 < grown_end) cm.prefetch_ring(grown[next + 8]);
+      if(next + 4 < grown_end) cm.prefetch_slots_of_ring(grown[next + 4]);
       taken_colour.assign(classes + 1, 0);
       for_each_free_neighbour(cm, also_apart, grown[next], [&](std::uint32_t other) {
         const std::uint32_t other_tile = tile_of[other];
@@ -205,10 +209,10 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
             result.earlier.push_back(other_tile);
           }
         }
-        else if(grown.size() - first < tile_size)
+        else if(grown_end - first < tile_size)
         {
           tile_of[other] = tile;
-          grown.push_back(other);
+          grown[grown_end++] = other;
         }
       });
       std::uint16_t c = 0;
@@ -221,9 +225,10 @@ Visit_tiles grow_visit_tiles(const Compact& cm, const std::vector<std::vector<st
     round_of.push_back(r);
     rounds = (std::max)(rounds, std::size_t(r) + 1);
     result.classes_of_tile.push_back(std::uint16_t(classes));
-    tile_first.push_back(std::uint32_t(grown.size()));
+    tile_first.push_back(std::uint32_t(grown_end));
     result.earlier_start.push_back(std::uint32_t(result.earlier.size()));
   }
+  CGAL_assertion(grown_end == n);
   return result;
 }
 
