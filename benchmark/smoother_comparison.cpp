@@ -17,9 +17,9 @@
 // threads (each on its own copy of the mesh), at least N times and until about
 // 1 s was measured, keeping the fastest. It measures the time per
 // vertex-iteration, the page faults of the fastest call (minor faults of the
-// whole process during it: memory the call touched for the first time since
-// the kernel gave it, or got back from malloc), and memory (of the first
-// call) in two ways:
+// whole process during it: pages the call touched that the process did not
+// hold, fresh from the kernel, also where malloc had given them back after an
+// earlier call), and memory (of the first call) in two ways:
 //   - heap: this driver replaces operator new/delete and counts the bytes
 //     live in the heap (malloc_usable_size of every block). The mesh's memory
 //     is the growth of the live bytes from before reading MESH to after the
