@@ -312,6 +312,11 @@ public:
         joined_by_edge.back() = 0;
       }
     }
+    // The same for the last `n` ring entries, all joined by an edge.
+    void push_joined_edges(std::size_t n)
+    {
+      if(!joined_by_edge.empty()) joined_by_edge.insert(joined_by_edge.end(), n, std::uint8_t(1));
+    }
     std::array<std::uint32_t, 2> curve_of(std::size_t slot) const
     {
       return curve.empty() ? std::array<std::uint32_t, 2>{no_slot, no_slot} : curve[slot];
@@ -1104,8 +1109,7 @@ private:
     // Row by row rather than entry by entry: push_back was not inlined here,
     // a call per entry (issue 6).
     r.ring.values.insert(r.ring.values.end(), ring, ring + n);
-    // The ring of a triangle fan is its edge neighbours (see push_joined()).
-    if(!r.joined_by_edge.empty()) r.joined_by_edge.insert(r.joined_by_edge.end(), n, std::uint8_t(1));
+    r.push_joined_edges(n); // the ring of a triangle fan is its edge neighbours
     r.star.values.insert(r.star.values.end(), face_of, face_of + n);
     r.ring.close_row();
     if(!r.star.start.empty()) r.star.start.push_back(std::uint32_t(r.star.values.size()));
