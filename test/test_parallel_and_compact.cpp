@@ -25,6 +25,10 @@
 #include <list>
 #include <map>
 #include <sstream>
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
 
 namespace SMI = CGAL::Surface_mesh_improvement;
 namespace params = CGAL::parameters;
@@ -836,6 +840,44 @@ TEST(LargeArray, LargeBlocksCarryTheHugePageAdvice)
   EXPECT_EQ(large[large.size() / 2], 7u);
 #else
   GTEST_SKIP() << "huge-page advice is for Linux";
+#endif
+}
+
+// Growing a Large_array leaves elements of a trivial type unwritten (its
+// pages untouched, so that the loop that fills it touches them first, on the
+// threads that run it: issue 6), and still writes a value that is given and
+// constructs elements of a type with a constructor of its own.
+TEST(LargeArray, GrowsTrivialElementsUnwrittenAndOthersAsStdVector)
+{
+  SMI::internal::Large_array<std::uint32_t> given(1000, 7u);
+  given.resize(3000, 9u);
+  EXPECT_EQ(std::count(given.begin(), given.begin() + 1000, 7u), 1000);
+  EXPECT_EQ(std::count(given.begin() + 1000, given.end(), 9u), 2000);
+  SMI::internal::Large_array<SMI::internal::Vec3> points(1000, SMI::internal::Vec3(1, 2, 3));
+  points.resize(3000); // Vec3() is (0, 0, 0)
+  EXPECT_TRUE(points[999].x == 1 && points[999].y == 2 && points[999].z == 3);
+  for(std::size_t i = 1000; i < points.size(); ++i)
+    ASSERT_TRUE(points[i].x == 0 && points[i].y == 0 && points[i].z == 0) << i;
+  SMI::internal::Large_array<Mesh::Vertex_index> descriptors(100);
+  for(const auto v : descriptors) ASSERT_EQ(v, Mesh::Vertex_index()); // the null vertex
+#if defined(__linux__)
+  // 64 MiB, beyond glibc's largest mmap threshold: fresh pages from the
+  // kernel, of which mincore() tells which are resident (written).
+  const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
+  SMI::internal::Large_array<std::uint32_t> unwritten(std::size_t(16) << 20);
+  const auto resident_pages = [&](const void* first, std::size_t bytes) {
+    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(first) / page * page;
+    const std::size_t pages = (reinterpret_cast<std::uintptr_t>(first) + bytes - begin + page - 1) / page;
+    std::vector<unsigned char> in(pages);
+    EXPECT_EQ(::mincore(reinterpret_cast<void*>(begin), pages * page, in.data()), 0);
+    return std::size_t(std::count_if(in.begin(), in.end(), [](unsigned char c) { return (c & 1) != 0; }));
+  };
+  const std::size_t bytes = unwritten.size() * sizeof(std::uint32_t), pages = bytes / page;
+  // At most the first page or two (the allocator's header) and, where a huge
+  // page was given, one 2 MiB page.
+  EXPECT_LT(resident_pages(unwritten.data(), bytes), pages / 8);
+  std::fill(unwritten.begin(), unwritten.end(), 1u);
+  EXPECT_GE(resident_pages(unwritten.data(), bytes), pages);
 #endif
 }
 

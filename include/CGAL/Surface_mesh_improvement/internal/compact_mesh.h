@@ -453,56 +453,55 @@ public:
     // The rows of `parts`, one after the other, which are emptied. The arrays
     // are joined one at a time, each part's given back once copied: at no
     // moment are all the records held twice (issue 6: the peak memory of a
-    // parallel set-up).
-    static Free_vertex_records joined(Large_array<Free_vertex_records>& parts)
+    // parallel set-up). With `parallel`, the parts of an array are copied on
+    // all TBB threads: the joined array is grown without writing it (see
+    // Huge_page_allocator::construct()), so that its fresh pages are first
+    // touched by the threads that copy into them (issue 6: on one thread,
+    // the faults of this join were most of it).
+    static Free_vertex_records joined(Large_array<Free_vertex_records>& parts, bool parallel)
     {
       Free_vertex_records r;
-      // The sizes of every part, taken before any of its arrays is given back.
-      Large_array<std::size_t> per_vertex, per_ring_entry;
-      std::size_t vertices = 0, ring_entries = 0, star_entries = 0;
-      for(const Free_vertex_records& p : parts)
+      const std::size_t m = parts.size();
+      // Where the slots and entries of each part go, taken before any of its arrays is given back.
+      Large_array<std::size_t> vertex_at(m + 1, 0), ring_at(m + 1, 0), star_at(m + 1, 0);
+      for(std::size_t c = 0; c < m; ++c)
       {
-        per_vertex.push_back(p.free_vertex.size());
-        per_ring_entry.push_back(p.ring.values.size());
-        vertices += p.free_vertex.size();
-        ring_entries += p.ring.values.size();
-        star_entries += p.star.values.size();
+        vertex_at[c + 1] = vertex_at[c] + parts[c].free_vertex.size();
+        ring_at[c + 1] = ring_at[c] + parts[c].ring.values.size();
+        star_at[c + 1] = star_at[c] + parts[c].star.values.size();
       }
       const auto release = [](auto& v) { std::decay_t<decltype(v)>().swap(v); };
-      const auto join_rows = [&](Index_rows Free_vertex_records::*rows, std::size_t entries) {
-        Index_rows& to = r.*rows;
-        to.start.reserve(vertices + 1);
-        to.values.reserve(entries);
-        for(Free_vertex_records& p : parts)
-        {
-          Index_rows& from = p.*rows;
-          const std::uint32_t offset = std::uint32_t(to.values.size());
-          to.values.insert(to.values.end(), from.values.begin(), from.values.end());
-          // The row starts after the first, shifted (by index: push_back was a call per row here).
-          const std::size_t at = to.start.size(), rows_here = from.start.empty() ? 0 : from.start.size() - 1;
-          to.start.resize(at + rows_here);
-          for(std::size_t k = 0; k < rows_here; ++k) to.start[at + k] = offset + from.start[k + 1];
+      const auto each_part = [&](const auto& body) { for_each_index(m, parallel, 1, body); };
+      const auto join_rows = [&](Index_rows Free_vertex_records::*rows, const Large_array<std::size_t>& at) {
+        Index_rows& to = r.*rows; // to.start is {0}
+        to.start.resize(vertex_at[m] + 1);
+        to.values.resize(at[m]);
+        each_part([&](std::size_t c) {
+          Index_rows& from = parts[c].*rows;
+          std::copy(from.values.begin(), from.values.end(), to.values.begin() + at[c]);
+          // The row starts after the first, shifted.
+          for(std::size_t k = 0; k + 1 < from.start.size(); ++k)
+            to.start[vertex_at[c] + 1 + k] = std::uint32_t(at[c] + from.start[k + 1]);
           release(from.start);
           release(from.values);
-        }
+        });
       };
-      // counts[c] entries of part c; a lazy array (empty in a part that does
+      // at[c] is where part c begins; a lazy array (empty in a part that does
       // not need it) is filled with `fill` there, unless every part's is empty.
-      const auto join = [&](auto Free_vertex_records::*field, const Large_array<std::size_t>& counts, auto fill) {
+      const auto join = [&](auto Free_vertex_records::*field, const Large_array<std::size_t>& at, auto fill) {
         auto& to = r.*field;
         bool any = false;
         for(const Free_vertex_records& p : parts) any = any || !(p.*field).empty();
         if(!any) return;
-        to.reserve(std::accumulate(counts.begin(), counts.end(), std::size_t(0)));
-        for(std::size_t c = 0; c < parts.size(); ++c)
-        {
+        to.resize(at[m]);
+        each_part([&](std::size_t c) {
           auto& from = parts[c].*field;
-          if(from.empty()) to.insert(to.end(), counts[c], fill);
-          else to.insert(to.end(), from.begin(), from.end());
+          if(from.empty()) std::fill(to.begin() + at[c], to.begin() + at[c + 1], fill);
+          else std::copy(from.begin(), from.end(), to.begin() + at[c]);
           release(from);
-        }
+        });
       };
-      join(&Free_vertex_records::joined_by_edge, per_ring_entry, std::uint8_t(1));
+      join(&Free_vertex_records::joined_by_edge, ring_at, std::uint8_t(1));
       // Stored places from the first part that has any on; the entries before a
       // part's first stored one, and those of a part with none, are never read.
       std::size_t star_before = 0;
@@ -513,7 +512,7 @@ public:
           if(r.star_corner.empty())
           {
             r.star_corner_first = star_before + p.star_corner_first;
-            r.star_corner.reserve(star_entries - r.star_corner_first);
+            r.star_corner.reserve(star_at[m] - r.star_corner_first);
           }
           r.star_corner.resize(star_before + p.star_corner_first - r.star_corner_first);
           r.star_corner.insert(r.star_corner.end(), p.star_corner.begin(), p.star_corner.end());
@@ -533,26 +532,25 @@ public:
       }
       if(shared)
       {
-        r.star.values.reserve(star_entries);
-        for(Free_vertex_records& p : parts)
-        {
-          r.star.values.insert(r.star.values.end(), p.star.values.begin(), p.star.values.end());
-          release(p.star.values);
-        }
+        r.star.values.resize(star_at[m]);
+        each_part([&](std::size_t c) {
+          std::copy(parts[c].star.values.begin(), parts[c].star.values.end(), r.star.values.begin() + star_at[c]);
+          release(parts[c].star.values);
+        });
       }
       else
       {
         for(Free_vertex_records& p : parts)
           if(p.star.start.empty()) p.star.start = p.ring.start;
         r.star.start.assign(1, 0);
-        join_rows(&Free_vertex_records::star, star_entries);
+        join_rows(&Free_vertex_records::star, star_at);
       }
-      join_rows(&Free_vertex_records::ring, ring_entries);
-      join(&Free_vertex_records::layout, per_vertex, std::uint8_t(FACE_RECORDS));
-      join(&Free_vertex_records::fan_rotation, per_vertex, std::uint32_t(0));
-      join(&Free_vertex_records::free_vertex, per_vertex, vertex_descriptor());
-      join(&Free_vertex_records::free_index, per_vertex, std::uint32_t(0));
-      join(&Free_vertex_records::curve, per_vertex, std::array<std::uint32_t, 2>{no_slot, no_slot});
+      join_rows(&Free_vertex_records::ring, ring_at);
+      join(&Free_vertex_records::layout, vertex_at, std::uint8_t(FACE_RECORDS));
+      join(&Free_vertex_records::fan_rotation, vertex_at, std::uint32_t(0));
+      join(&Free_vertex_records::free_vertex, vertex_at, vertex_descriptor());
+      join(&Free_vertex_records::free_index, vertex_at, std::uint32_t(0));
+      join(&Free_vertex_records::curve, vertex_at, std::array<std::uint32_t, 2>{no_slot, no_slot});
       return r;
     }
   };
@@ -643,7 +641,7 @@ public:
       });
       // Records added before this call come first.
       if(!r_.free_vertex.empty()) parts.insert(parts.begin(), std::move(r_));
-      r_ = Free_vertex_records::joined(parts);
+      r_ = Free_vertex_records::joined(parts, true);
     }
     else
 #endif

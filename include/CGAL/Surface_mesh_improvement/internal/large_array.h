@@ -7,6 +7,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__) && !defined(CGAL_SURFACE_MESH_IMPROVEMENT_NO_HUGE_PAGES)
@@ -66,6 +69,20 @@ struct Huge_page_allocator
     return p;
   }
   void deallocate(T* p, std::size_t n) noexcept { std::allocator<T>().deallocate(p, n); }
+  // Growing a Large_array (its constructor with a size, resize()) leaves
+  // elements of a trivial type unwritten, as `new T[n]` does; give a value to
+  // have them written. The loop that fills such an array then touches its
+  // pages first, on the threads that run it (see Free_vertex_records::joined()).
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new(static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new(static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
 
   friend bool operator==(const Huge_page_allocator&, const Huge_page_allocator&) noexcept { return true; }
   friend bool operator!=(const Huge_page_allocator&, const Huge_page_allocator&) noexcept { return false; }
