@@ -120,6 +120,19 @@ private:
   std::size_t n_;
 };
 
+// Whether a vertex's descriptor follows from its index: a Surface_mesh and its
+// own index map. The working copy then keeps no descriptor per free vertex
+// (issue 6: 4 bytes a vertex, written, joined and reordered by every call).
+template <class PolygonMesh, class VertexIndexMap>
+struct Descriptor_from_index : std::false_type
+{
+};
+template <class P, class VertexIndexMap>
+struct Descriptor_from_index<CGAL::Surface_mesh<P>, VertexIndexMap>
+  : std::is_same<VertexIndexMap, typename boost::property_map<CGAL::Surface_mesh<P>, boost::vertex_index_t>::const_type>
+{
+};
+
 // The working copy the engine moves vertices in: positions in one flat array
 // (or the mesh's own, see Working_points), and the connectivity the smoothers
 // need (neighbours, stars, face corners) as index arrays built once per call.
@@ -138,6 +151,8 @@ public:
   using vertex_descriptor = typename GT::vertex_descriptor;
   using halfedge_descriptor = typename GT::halfedge_descriptor;
   using face_descriptor = typename GT::face_descriptor;
+  // Whether free_vertex(slot) is made from the slot's index (see Descriptor_from_index).
+  static constexpr bool descriptor_from_index = Descriptor_from_index<PolygonMesh, VertexIndexMap>::value;
 
   // With `parallel`, the corners of a mesh whose faces all have as many
   // corners are read on all TBB threads.
@@ -295,6 +310,7 @@ public:
     std::size_t stored_vertices = 0;           // slots of layout STORED
     // Per slot, for FAN vertices (see Star_layout); empty while there is none.
     Large_array<std::uint32_t> fan_rotation;
+    // Per slot; empty when descriptor_from_index.
     Large_array<vertex_descriptor> free_vertex;
     Large_array<std::uint32_t> free_index;
     // Per slot; empty while no vertex so far slides on a curve, for the same reason.
@@ -326,7 +342,7 @@ public:
       if(curve.empty())
       {
         if(a == no_slot) return;
-        curve.assign(free_vertex.size(), {no_slot, no_slot});
+        curve.assign(free_index.size(), {no_slot, no_slot});
       }
       curve[slot] = {a, b};
     }
@@ -337,7 +353,7 @@ public:
       ring.start.reserve(free_vertices + 1);
       ring.values.reserve(ring_entries);
       star.values.reserve(ring_entries);
-      free_vertex.reserve(free_vertices);
+      if(!descriptor_from_index) free_vertex.reserve(free_vertices);
       free_index.reserve(free_vertices);
       layout.reserve(free_vertices);
     }
@@ -356,7 +372,7 @@ public:
 
     void drop_last()
     {
-      const std::size_t slot = free_vertex.size() - 1;
+      const std::size_t slot = free_index.size() - 1;
       const std::uint32_t star_first = star_begin(slot);
       // Back to shared row starts, and to no stored places, when the last
       // vertex that needed them goes (a border vertex recorded, then found
@@ -375,7 +391,7 @@ public:
       if(!star_corner.empty()) star_corner.resize(star_first - star_corner_first);
       layout.pop_back();
       if(!fan_rotation.empty()) fan_rotation.pop_back();
-      free_vertex.pop_back();
+      if(!free_vertex.empty()) free_vertex.pop_back();
       free_index.pop_back();
       if(!curve.empty()) curve.pop_back();
     }
@@ -466,7 +482,7 @@ public:
       Large_array<std::size_t> vertex_at(m + 1, 0), ring_at(m + 1, 0), star_at(m + 1, 0);
       for(std::size_t c = 0; c < m; ++c)
       {
-        vertex_at[c + 1] = vertex_at[c] + parts[c].free_vertex.size();
+        vertex_at[c + 1] = vertex_at[c] + parts[c].free_index.size();
         ring_at[c + 1] = ring_at[c] + parts[c].ring.values.size();
         star_at[c + 1] = star_at[c] + parts[c].star.values.size();
       }
@@ -579,8 +595,8 @@ public:
     gather_halfedges_in(&v, 1, &around);
     record(r_, v, around, is_curve_edge, kind);
     if(slot_of_index_.empty()) slot_of_index_.assign(points_.size(), no_slot);
-    slot_of_index_[r_.free_index.back()] = std::uint32_t(r_.free_vertex.size() - 1);
-    return r_.free_vertex.size() - 1;
+    slot_of_index_[r_.free_index.back()] = std::uint32_t(r_.free_index.size() - 1);
+    return r_.free_index.size() - 1;
   }
 
   // Takes back the record of the last free vertex added.
@@ -618,7 +634,7 @@ public:
           if(!keep(v, kind, curve))
             r.drop_last();
           else
-            r.set_curve(r.free_vertex.size() - 1, curve[0], curve[1]);
+            r.set_curve(r.free_index.size() - 1, curve[0], curve[1]);
         }
       }
     };
@@ -640,7 +656,7 @@ public:
         }
       });
       // Records added before this call come first.
-      if(!r_.free_vertex.empty()) parts.insert(parts.begin(), std::move(r_));
+      if(!r_.free_index.empty()) parts.insert(parts.begin(), std::move(r_));
       r_ = Free_vertex_records::joined(parts, true);
     }
     else
@@ -663,7 +679,7 @@ public:
   // a tile's rows are neighbours in memory (issue 6: cache misses).
   void reorder_free_vertices(const Large_array<std::uint32_t>& order, bool parallel = false)
   {
-    CGAL_precondition(order.size() == r_.free_vertex.size());
+    CGAL_precondition(order.size() == r_.free_index.size());
     r_.reorder(order, parallel);
     index_the_slots(parallel);
   }
@@ -686,8 +702,14 @@ public:
   bool on_curve(std::size_t slot) const { return r_.curve_of(slot)[0] != no_slot; }
 
   // --- the fast API, by indices ---
-  std::size_t number_of_free_vertices() const { return r_.free_vertex.size(); }
-  vertex_descriptor free_vertex(std::size_t slot) const { return r_.free_vertex[slot]; }
+  std::size_t number_of_free_vertices() const { return r_.free_index.size(); }
+  vertex_descriptor free_vertex(std::size_t slot) const
+  {
+    if constexpr(descriptor_from_index)
+      return vertex_descriptor(typename PolygonMesh::size_type(r_.free_index[slot]));
+    else
+      return r_.free_vertex[slot];
+  }
   std::uint32_t free_index(std::size_t slot) const { return r_.free_index[slot]; }
   Index_span ring(std::size_t slot) const { return r_.ring.row(slot); }
   bool joined_by_edge(std::size_t slot, std::size_t k) const { return r_.joined(r_.ring.start[slot] + k); }
@@ -1052,7 +1074,8 @@ private:
   {
     r.layout.push_back(layout);
     r.stored_vertices += layout == STORED;
-    r.free_vertex.push_back(v);
+    if constexpr(!descriptor_from_index) r.free_vertex.push_back(v);
+    else (void)v;
     r.free_index.push_back(self);
     if(!r.curve.empty()) r.curve.push_back({no_slot, no_slot});
   }
@@ -1111,7 +1134,7 @@ private:
     r.star.values.insert(r.star.values.end(), face_of, face_of + n);
     r.ring.close_row();
     if(!r.star.start.empty()) r.star.start.push_back(std::uint32_t(r.star.values.size()));
-    const std::size_t slot = r.free_vertex.size();
+    const std::size_t slot = r.free_index.size();
     if(r.fan_rotation.empty()) r.fan_rotation.assign(slot, 0);
     r.fan_rotation.push_back(rotations);
     if(!r.star_corner.empty())
@@ -1219,7 +1242,7 @@ private:
     fan = fan && local && n >= 3 && !unlike;
     const Star_places implied{nullptr, rotations, std::uint32_t(n)};
     for(std::size_t j = 0; fan && j < n; ++j) fan = implied[j] == places[j];
-    const std::size_t slot = r.free_vertex.size();
+    const std::size_t slot = r.free_index.size();
     if(fan)
     {
       if(r.fan_rotation.empty()) r.fan_rotation.assign(slot, 0);
