@@ -26,7 +26,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
-#include <numeric>
 #include <type_traits>
 #include <vector>
 

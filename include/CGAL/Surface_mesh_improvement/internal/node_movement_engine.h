@@ -882,6 +882,19 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       for(std::size_t t = schedule.round_start[r]; t < schedule.round_start[r + 1]; ++t) tile_round[t] = std::uint32_t(r);
   std::unique_ptr<std::atomic<std::uint32_t>[]> waiting_for(
     by_dependencies ? new std::atomic<std::uint32_t>[schedule.number_of_tiles()] : nullptr);
+  // The counts of tiles run on several threads (moved, rejected, after step
+  // halving, refused by the bounds), each thread adding those of its tiles.
+  struct Shared_counts
+  {
+    std::atomic<std::size_t> moved{0}, rejected{0}, halved{0}, bounded{0};
+    void add(std::size_t m, std::size_t x, std::size_t h, std::size_t b)
+    {
+      moved += m;
+      rejected += x;
+      halved += h;
+      bounded += b;
+    }
+  };
 #endif
 
   const double total_work = double(settings.number_of_iterations) * double(n_free);
@@ -939,17 +952,14 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     // same result.
     if(by_dependencies)
     {
-      std::atomic<std::size_t> moved_here(0), rejected_here(0), halved_here(0), bounded_here(0);
+      Shared_counts counts;
       for(std::size_t t = 0; t < schedule.number_of_tiles(); ++t)
         waiting_for[t].store(schedule.earlier_neighbours[t], std::memory_order_relaxed);
       tbb::task_group group;
       std::function<void(std::uint32_t)> run_then_release = [&](std::uint32_t t) {
         std::size_t m = 0, x = 0, h = 0, b = 0;
         run_tile(t, sweep + tile_round[t] * std::uint32_t(schedule.classes), m, x, h, b);
-        moved_here += m;
-        rejected_here += x;
-        halved_here += h;
-        bounded_here += b;
+        counts.add(m, x, h, b);
         for(std::uint32_t k = schedule.later_start[t]; k < schedule.later_start[t + 1]; ++k)
         {
           const std::uint32_t next = schedule.later_neighbour[k];
@@ -960,10 +970,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
       for(std::uint32_t t = 0; t < schedule.number_of_tiles(); ++t)
         if(schedule.earlier_neighbours[t] == 0) group.run([&run_then_release, t]() { run_then_release(t); });
       group.wait();
-      moved += moved_here;
-      rejected += rejected_here;
-      report.moves_after_step_halving += halved_here;
-      report.moves_refused_by_bounds += bounded_here;
+      moved += counts.moved;
+      rejected += counts.rejected;
+      report.moves_after_step_halving += counts.halved;
+      report.moves_refused_by_bounds += counts.bounded;
       sweep += std::uint32_t(schedule.number_of_rounds() * schedule.classes);
     }
     else
@@ -984,19 +994,16 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 #ifdef CGAL_LINKED_WITH_TBB
         if(parallel && last - first > 1)
         {
-          std::atomic<std::size_t> moved_here(0), rejected_here(0), halved_here(0), bounded_here(0);
+          Shared_counts counts;
           tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1), [&](const tbb::blocked_range<std::size_t>& r) {
             std::size_t m = 0, x = 0, h = 0, b = 0;
             for(std::size_t t = r.begin(); t != r.end(); ++t) run_tile(t, sweep, m, x, h, b);
-            moved_here += m;
-            rejected_here += x;
-            halved_here += h;
-            bounded_here += b;
+            counts.add(m, x, h, b);
           });
-          moved += moved_here;
-          rejected += rejected_here;
-          halved = halved_here;
-          bounded = bounded_here;
+          moved += counts.moved;
+          rejected += counts.rejected;
+          halved = counts.halved;
+          bounded = counts.bounded;
         }
         else
 #endif
