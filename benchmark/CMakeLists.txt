@@ -1,6 +1,9 @@
 # Speed and memory of the smoothers: plain drivers, not tests (see benchmark/RESULTS.md; scripts/bench.sh runs it).
 add_executable(smoother_comparison smoother_comparison.cpp)
 target_link_libraries(smoother_comparison PRIVATE CGAL::Surface_mesh_improvement)
+# std::thread, for the round trip of a cache line between two CPUs.
+find_package(Threads REQUIRED)
+target_link_libraries(smoother_comparison PRIVATE Threads::Threads)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(smoother_comparison PRIVATE CGAL::TBB_support)
 endif()

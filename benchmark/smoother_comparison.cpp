@@ -32,6 +32,10 @@
 // The memory ratio of a call is (mesh + extra peak of the call) / mesh, with
 // the heap numbers: the peak memory of TD in units of the mesh's own memory.
 //
+// Before the scaling series, between the two parts and at the end it times a
+// cache line's round trip between CPU 0 and CPU 1 (cpu_round_trip_ns()), which
+// the captions of the tables give: on a VM, how far apart the two CPUs are.
+//
 // At the end it prints the targets of issue 6 with the ratios measured in this
 // run, each "met" or "not met". With --out DIR the tables are also written to
 // DIR/comparison.md, DIR/scaling.md and DIR/targets.md.
@@ -54,6 +58,8 @@
 #endif
 
 #include <malloc.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -71,6 +77,7 @@
 #include <new>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 // ---------------------------------------------------------------------------
@@ -216,6 +223,68 @@ std::string format(const char* fmt, double value)
   std::snprintf(text, sizeof text, fmt, value);
   return text;
 }
+
+// How long a cache line takes to go from CPU 0 to CPU 1 and back: two
+// threads, pinned one to each, take turns on one atomic, 100,000 times; the
+// fastest of 5 rounds, in ns. On a VM it tells how far apart the host put the
+// two CPUs: from one run to the next it changed the 2-thread speed-up of the
+// small sizes more than any change of the code (RESULTS.md, section "The join
+// on all threads"). Negative where it cannot be measured.
+double cpu_round_trip_ns()
+{
+#if defined(__linux__)
+  if(sysconf(_SC_NPROCESSORS_ONLN) < 2) return -1;
+  const auto pin = [](int cpu) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
+  };
+  constexpr int turns = 100000;
+  double best = -1;
+  for(int round = 0; round < 5; ++round)
+  {
+    alignas(64) std::atomic<int> ball{0};
+    std::atomic<bool> pinned_ok{true};
+    std::atomic<int> ready{0};
+    double seconds = 0;
+    std::thread second([&] {
+      if(!pin(1)) pinned_ok = false;
+      ++ready;
+      while(ready.load() < 2) {}
+      for(int i = 0; i < turns && pinned_ok; ++i)
+      {
+        while(ball.load(std::memory_order_acquire) != 2 * i + 1) {}
+        ball.store(2 * i + 2, std::memory_order_release);
+      }
+    });
+    std::thread first([&] {
+      if(!pin(0)) pinned_ok = false;
+      ++ready;
+      while(ready.load() < 2) {}
+      if(!pinned_ok) return;
+      const auto start = std::chrono::steady_clock::now();
+      for(int i = 0; i < turns; ++i)
+      {
+        ball.store(2 * i + 1, std::memory_order_release);
+        while(ball.load(std::memory_order_acquire) != 2 * i + 2) {}
+      }
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+    first.join();
+    second.join();
+    if(!pinned_ok) return -1;
+    const double ns = seconds * 1e9 / turns;
+    if(best < 0 || ns < best) best = ns;
+  }
+  return best;
+#else
+  return -1;
+#endif
+}
+
+std::string round_trip_text(double ns) { return ns < 0 ? std::string("not measured") : format("%.0f ns", ns); }
+
 
 std::string verdict(bool met) { return met ? "met" : "not met"; }
 
@@ -416,6 +485,10 @@ int main(int argc, char** argv)
   }
   std::cout << "load average at start: " << load_average() << " (1, 5, 15 min), " << sysconf(_SC_NPROCESSORS_ONLN)
             << " cores online\n";
+  // Before, between and after the two parts of the run (before any TBB thread: the children fork).
+  const double round_trip_at_start = cpu_round_trip_ns();
+  std::cout << "cache line CPU 0 -> CPU 1 -> CPU 0: " << round_trip_text(round_trip_at_start) << "\n";
+  double round_trip_between = round_trip_at_start, round_trip_at_end = -1;
 
   // --- scaling series first: the children are forked before this process starts TBB threads.
   std::vector<Scaling_row> scaling;
@@ -437,6 +510,13 @@ int main(int argc, char** argv)
       std::ifstream("/proc/loadavg") >> row.load_after;
       scaling.push_back(row);
     }
+  }
+
+  if(!scaling.empty())
+  {
+    round_trip_between = cpu_round_trip_ns();
+    std::cout << "cache line CPU 0 -> CPU 1 -> CPU 0 after the scaling series: " << round_trip_text(round_trip_between)
+              << "\n";
   }
 
   // --- side by side
@@ -616,13 +696,19 @@ int main(int argc, char** argv)
           })}},
         1);
     td_surface = rows.back().seconds;
-    std::cout << "load average at the end of the comparison: " << load_average() << "\n\n";
+    std::cout << "load average at the end of the comparison: " << load_average() << "\n";
+    round_trip_at_end = cpu_round_trip_ns();
+    std::cout << "cache line CPU 0 -> CPU 1 -> CPU 0 after the comparison: " << round_trip_text(round_trip_at_end)
+              << "\n\n";
 
     std::ostringstream table;
     table << "Side by side: " << subdivisions << " Loop subdivisions, " << num_vertices(base) << " vertices, "
           << num_faces(base) << " faces, " << passes << " passes, each smoother on its own copy; seconds are the "
           << "fastest of `runs` runs, taken in rounds of one run of each smoother with several runs (the TD "
-             "projections run once, after them).\n\n"
+             "projections run once, after them). A cache line went from CPU 0 to CPU 1 and back (two pinned "
+             "threads taking turns, see cpu_round_trip_ns()) in "
+          << round_trip_text(round_trip_between) << " before the comparison and " << round_trip_text(round_trip_at_end)
+          << " after it.\n\n"
           << "| smoother | seconds | runs | M vertex-iterations/s | ns per vertex-iteration | "
              "TD (1 thread) time / this time | load average (1 min) after |\n"
           << "|---|---:|---:|---:|---:|---:|---:|\n";
@@ -671,7 +757,9 @@ int main(int argc, char** argv)
           << " passes, every size in a fresh child process; the time of a call is the fastest of `runs` calls "
              "(at least " << repeats << ", on fresh copies, and until about 1 s was measured); \"page faults\": the "
              "minor faults of the process during that call (pages it touched for the first time since the kernel "
-             "gave them to the process).\n\n"
+             "gave them to the process). A cache line went from CPU 0 to CPU 1 and back in "
+          << round_trip_text(round_trip_at_start) << " before the series and " << round_trip_text(round_trip_between)
+          << " after it.\n\n"
           << "| subdivisions | vertices | faces | TD 1 thread s | runs | ns per vertex-iteration | page faults | "
              "TD 2 threads s | runs | ns per vertex-iteration | page faults | 2 threads speed-up | same result | "
              "load average (1 min) after |\n"
