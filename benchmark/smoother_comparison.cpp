@@ -285,7 +285,6 @@ double cpu_round_trip_ns()
 
 std::string round_trip_text(double ns) { return ns < 0 ? std::string("not measured") : format("%.0f ns", ns); }
 
-
 std::string verdict(bool met) { return met ? "met" : "not met"; }
 
 bool read_and_subdivide(const char* file, unsigned subdivisions, Mesh& mesh)
