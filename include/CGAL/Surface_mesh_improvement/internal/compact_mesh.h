@@ -501,20 +501,23 @@ public:
           release(from.values);
         });
       };
-      // at[c] is where part c begins; a lazy array (empty in a part that does
-      // not need it) is filled with `fill` there, unless every part's is empty.
-      const auto join = [&](auto Free_vertex_records::*field, const Large_array<std::size_t>& at, auto fill) {
-        auto& to = r.*field;
-        bool any = false;
-        for(const Free_vertex_records& p : parts) any = any || !(p.*field).empty();
-        if(!any) return;
+      // The array of_part(c) of every part c into `to`, from at[c] on, each
+      // given back once copied; an empty one (a lazy array the part did not
+      // need) is filled with `fill` there.
+      const auto join_into = [&](auto& to, const Large_array<std::size_t>& at, const auto& of_part, auto fill) {
         to.resize(at[m]);
         each_part([&](std::size_t c) {
-          auto& from = parts[c].*field;
+          auto& from = of_part(c);
           if(from.empty()) std::fill(to.begin() + at[c], to.begin() + at[c + 1], fill);
           else std::copy(from.begin(), from.end(), to.begin() + at[c]);
           release(from);
         });
+      };
+      // The same for a per-slot or per-entry field, left empty when every part's is.
+      const auto join = [&](auto Free_vertex_records::*field, const Large_array<std::size_t>& at, auto fill) {
+        bool any = false;
+        for(const Free_vertex_records& p : parts) any = any || !(p.*field).empty();
+        if(any) join_into(r.*field, at, [&](std::size_t c) -> auto& { return parts[c].*field; }, fill);
       };
       join(&Free_vertex_records::joined_by_edge, ring_at, std::uint8_t(1));
       // Stored places from the first part that has any on; the entries before a
@@ -547,11 +550,7 @@ public:
       }
       if(shared)
       {
-        r.star.values.resize(star_at[m]);
-        each_part([&](std::size_t c) {
-          std::copy(parts[c].star.values.begin(), parts[c].star.values.end(), r.star.values.begin() + star_at[c]);
-          release(parts[c].star.values);
-        });
+        join_into(r.star.values, star_at, [&](std::size_t c) -> auto& { return parts[c].star.values; }, std::uint32_t(0));
       }
       else
       {
