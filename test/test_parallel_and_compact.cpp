@@ -668,6 +668,60 @@ TEST(CompactEngine, ParallelRunsWithCreaseBoundsGiveTheSequentialResult)
   }
 }
 
+// The quality cache starts as the signed quality of every face around a free
+// vertex: the report's first mean star quality is their mean. On the path
+// where the engine numbers the star faces (a closed triangle mesh, default
+// call) the first measure alone writes the cache, so a face it missed would
+// keep whatever its memory held; with the normal bound the face records
+// stay and the faces in no star keep a NaN that the mean skips.
+TEST(CompactEngine, QualityCacheStartsAsTheSignedQualityOfTheStarFaces)
+{
+  Mesh base;
+  SMI::make_jittered_sphere(5, 1, 0.6, 4, base);
+  // A third of the vertices constrained: some faces then have no free corner.
+  std::map<vertex_descriptor, bool> fixed;
+  for(auto v : vertices(base)) fixed[v] = std::size_t(v) % 3 == 0;
+  const auto constrained = boost::make_assoc_property_map(fixed);
+  std::map<face_descriptor, double> quality_of;
+  SMI::face_signed_qualities(base, boost::make_assoc_property_map(quality_of));
+  double sum = 0;
+  std::size_t count = 0, faces_without_free_corner = 0;
+  for(auto f : faces(base))
+  {
+    bool free_corner = false;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, base), base)) free_corner = free_corner || !fixed[v];
+    if(!free_corner)
+    {
+      ++faces_without_free_corner;
+      continue;
+    }
+    sum += quality_of[f];
+    ++count;
+  }
+  ASSERT_GT(faces_without_free_corner, 0u);
+  const double expected = sum / double(count);
+  const auto check = [&](const auto& np, const char* what) {
+    for(int threads : {1, 2})
+    {
+      Mesh m = base;
+      SMI::Improvement_report report;
+#ifdef CGAL_LINKED_WITH_TBB
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      report = threads == 1 ? SMI::trapezium_drawing(m, np) : SMI::trapezium_drawing<CGAL::Parallel_tag>(m, np);
+#else
+      if(threads > 1) continue;
+      report = SMI::trapezium_drawing(m, np);
+#endif
+      ASSERT_FALSE(report.mean_star_quality.empty()) << what;
+      // Single-precision reference normals, and sums in another order: close, not equal.
+      EXPECT_NEAR(report.mean_star_quality.front(), expected, 1e-6) << what << ", " << threads << " threads";
+    }
+  };
+  check(params::number_of_iterations(1).vertex_is_constrained_map(constrained), "numbered star faces");
+  check(SMI::parameters::maximum_normal_change(90., params::number_of_iterations(1).vertex_is_constrained_map(constrained)),
+        "face records kept");
+}
+
 TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
 {
   // A grid with a border and feature lines, of about 20,000 vertices, which

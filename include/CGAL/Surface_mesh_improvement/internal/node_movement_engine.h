@@ -454,8 +454,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // and no two threads write one face.
   // (Grown unwritten and filled on all threads: its fresh pages are then
   // touched on all of them, see Huge_page_allocator::construct().)
+  // With the star faces numbered, every number is a face some row lists
+  // first, so the measure below writes every entry: no NaN to write first.
   Large_array<double> quality(settings.use_safety_constraints ? reference.size() : 0);
-  for_each_index(quality.size(), settings.parallel, [&](std::size_t f) { quality[f] = std::nan(""); });
+  if(!cm.face_corners_released())
+    for_each_index(quality.size(), settings.parallel, [&](std::size_t f) { quality[f] = std::nan(""); });
   if(settings.use_safety_constraints)
     for_each_index((n_free + quality_block - 1) / quality_block, settings.parallel, 1, [&](std::size_t block) {
       // With the faces renumbered: how many faces the rows before this one list first.
