@@ -187,10 +187,11 @@ TEST(CompactEngine, TriangleFansGiveTheRecordsOfTheGeneralWalk)
 }
 
 // The engine visits four TD vertices of a class at once where it can (closed
-// fans of triangles of one valence; see trapezium_fan_batch.h): the same
-// positions, counts and qualities as one by one, to the bit, on meshes of
-// several valences, with a border, and with inverted faces (whose vertices
-// the batch hands back to the one-by-one visit), on 1 and 2 threads.
+// fans of triangles of one valence; see trapezium_fan_batch.h), eight on a
+// processor with AVX-512: the same positions, counts and qualities as one by
+// one, to the bit, at both widths, on meshes of several valences, with a
+// border, and with inverted faces (whose vertices the batch hands back to the
+// one-by-one visit), on 1 and 2 threads.
 TEST(CompactEngine, FanBatchesGiveTheOneByOneVisits)
 {
   if(!SMI::internal::fan_batches_available()) GTEST_SKIP() << "no AVX2 on this processor or in this build";
@@ -217,28 +218,33 @@ TEST(CompactEngine, FanBatchesGiveTheOneByOneVisits)
         batchable += SMI::internal::fan_batch_valence(cm, slot) != 0;
       EXPECT_GT(batchable, 3 * cm.number_of_free_vertices() / 4);
     }
-    for(bool parallel : {false, true})
-    {
-      Mesh together = *base, one_by_one = *base;
-      SMI::internal::Engine_settings settings;
-      settings.number_of_iterations = 4;
-      settings.parallel = parallel;
-      const auto run = [&](Mesh& m) {
-        return SMI::internal::move_nodes(vertices(m), m, get(CGAL::vertex_point, m),
-                                         CGAL::Constant_property_map<vertex_descriptor, bool>(false),
-                                         CGAL::Constant_property_map<Mesh::Edge_index, bool>(false),
-                                         get(CGAL::vertex_index, m), get(CGAL::face_index, m), Epick(),
-                                         SMI::internal::Trapezium_rule(), settings);
-      };
-      const auto batched = run(together);
-      settings.batch_fan_visits = false;
-      const auto single = run(one_by_one);
-      EXPECT_EQ(positions(together), positions(one_by_one)) << num_vertices(*base) << " vertices";
-      EXPECT_EQ(batched.moved_vertices_per_pass, single.moved_vertices_per_pass);
-      EXPECT_EQ(batched.rejected_moves_per_pass, single.rejected_moves_per_pass);
-      EXPECT_EQ(batched.mean_star_quality, single.mean_star_quality);
-      EXPECT_GT(batched.moved_vertices_per_pass.front(), 0u);
-    }
+    // Four lanes (AVX2), and the widest the processor runs (eight with AVX-512).
+    std::vector<std::size_t> widths{4};
+    if(SMI::internal::widest_fan_batch() != 4) widths.push_back(SMI::internal::widest_fan_batch());
+    for(std::size_t lanes : widths)
+      for(bool parallel : {false, true})
+      {
+        Mesh together = *base, one_by_one = *base;
+        SMI::internal::Engine_settings settings;
+        settings.number_of_iterations = 4;
+        settings.parallel = parallel;
+        settings.fan_batch_lanes = lanes;
+        const auto run = [&](Mesh& m) {
+          return SMI::internal::move_nodes(vertices(m), m, get(CGAL::vertex_point, m),
+                                           CGAL::Constant_property_map<vertex_descriptor, bool>(false),
+                                           CGAL::Constant_property_map<Mesh::Edge_index, bool>(false),
+                                           get(CGAL::vertex_index, m), get(CGAL::face_index, m), Epick(),
+                                           SMI::internal::Trapezium_rule(), settings);
+        };
+        const auto batched = run(together);
+        settings.batch_fan_visits = false;
+        const auto single = run(one_by_one);
+        EXPECT_EQ(positions(together), positions(one_by_one)) << num_vertices(*base) << " vertices, " << lanes << " lanes";
+        EXPECT_EQ(batched.moved_vertices_per_pass, single.moved_vertices_per_pass);
+        EXPECT_EQ(batched.rejected_moves_per_pass, single.rejected_moves_per_pass);
+        EXPECT_EQ(batched.mean_star_quality, single.mean_star_quality);
+        EXPECT_GT(batched.moved_vertices_per_pass.front(), 0u);
+      }
   }
 }
 

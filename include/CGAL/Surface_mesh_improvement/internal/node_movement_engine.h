@@ -66,9 +66,12 @@ struct Engine_settings
   // same direction are tried, and each is kept while it passes the check and
   // raises the mean quality of the star further.
   unsigned int step_extensions = 0;
-  // Four TD visits at once where they can be (see trapezium_fan_batch.h):
+  // Four or eight TD visits at once where they can be (see trapezium_fan_batch.h):
   // the same result as one by one, which a test checks with this off.
   bool batch_fan_visits = true;
+  // The lanes of a batch: 0 for the widest the processor runs (widest_fan_batch()),
+  // or 4 (a test compares the two widths); at most the widest.
+  std::size_t fan_batch_lanes = 0;
 };
 
 // The smallest quality RELAXED acceptance may bring a star down to.
@@ -800,14 +803,18 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return decide_and_note(slot, now, halved, bounded);
   };
 
-  // Batches of four TD visits (see trapezium_fan_batch.h) for what the default
+  // Batches of four or eight TD visits (see trapezium_fan_batch.h) for what the default
   // call of trapezium_drawing() asks: the paper's rule, the strict check, and
   // no step control, bound, crease or observer. Each visit of a batch does
   // what decide() would; a vertex whose star holds a non-positive face goes
   // back to decide(), which may untangle it.
+  // The lanes of a batch (see Engine_settings::fan_batch_lanes).
+  const std::size_t widest_batch = widest_fan_batch();
+  const std::size_t lanes =
+    settings.fan_batch_lanes == 0 || settings.fan_batch_lanes > widest_batch ? widest_batch : settings.fan_batch_lanes;
   bool batches = false;
   if constexpr(std::is_same<PositionRule, Trapezium_rule>::value && std::is_same<Observer, No_move_observer>::value)
-    batches = settings.batch_fan_visits && fan_batches_available() && rule.centroid_blend == 0 &&
+    batches = settings.batch_fan_visits && (lanes == 4 || lanes == 8) && rule.centroid_blend == 0 &&
               rule.widest_partners == 1 && settings.use_safety_constraints &&
               settings.acceptance == Acceptance::STRICT && settings.step_halvings == 0 &&
               settings.step_extensions == 0 && !settings.centroid_fallback && !bound_deviation && !bound_normals &&
@@ -821,7 +828,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // The vertices of one class sweep waiting for a batch, by valence.
   struct Waiting_fans
   {
-    std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_lanes];
+    std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_max_lanes];
     std::uint8_t count[fan_batch_max_valence + 1] = {};
   };
   // Visits the batch of valence k of `waiting` (full, or what is left at the
@@ -829,9 +836,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   const auto visit_batch = [&](Waiting_fans& waiting, std::size_t k, std::uint32_t now, std::size_t& m,
                                std::size_t& x, std::size_t& h, std::size_t& b) {
 #ifdef CGAL_SMI_FAN_BATCH_AVX2
-    int outcome[fan_batch_lanes];
+    int outcome[fan_batch_max_lanes];
     const std::size_t count = waiting.count[k];
-    visit_trapezium_fans(cm, waiting.slot[k], count, k, reference.data(), quality.data(), outcome,
+    visit_trapezium_fans(lanes, cm, waiting.slot[k], count, k, reference.data(), quality.data(), outcome,
                          positive_quality_margin);
     for(std::size_t l = 0; l < count; ++l)
     {
@@ -917,7 +924,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         return;
       }
       // Within a class sweep the order of the visits does not matter (its
-      // vertices are apart): a vertex may wait for three more of its valence,
+      // vertices are apart): a vertex may wait for a batch's worth of its valence,
       // as long as the sweep's visits are all made before the next one's.
       Waiting_fans waiting;
       std::uint16_t current = 0;
@@ -933,7 +940,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         if(k != 0 && !settled_outcome(slot, b, outcome))
         {
           waiting.slot[k][waiting.count[k]++] = slot;
-          if(waiting.count[k] == fan_batch_lanes) visit_batch(waiting, k, now, m, x, h, b);
+          if(waiting.count[k] == lanes) visit_batch(waiting, k, now, m, x, h, b);
           return;
         }
         if(k == 0) outcome = visit(slot, now, h, b);

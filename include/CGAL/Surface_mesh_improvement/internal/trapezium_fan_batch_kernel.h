@@ -1,0 +1,193 @@
+// Copyright (c) 2026 The Surface_mesh_improvement developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The body of a batched TD visit (see trapezium_fan_batch.h), written once
+// against the lane operations of one instruction set and compiled for each:
+// trapezium_fan_batch.h includes this file once per set, with
+//   CGAL_SMI_FAN_KERNEL_NAME    the function's name,
+//   CGAL_SMI_FAN_KERNEL_TARGET  its target attribute (the instruction set),
+//   CGAL_SMI_FAN_KERNEL_OPS     the namespace of its lane operations.
+// (No include guard, on purpose. A template cannot take its target attribute
+// from a template parameter, and GCC does not inline a function compiled for
+// one instruction set into one compiled for none: hence one definition per
+// set, from one text.)
+
+#if !defined(CGAL_SMI_FAN_KERNEL_NAME) || !defined(CGAL_SMI_FAN_KERNEL_TARGET) || !defined(CGAL_SMI_FAN_KERNEL_OPS)
+#error "trapezium_fan_batch_kernel.h is included by trapezium_fan_batch.h only"
+#endif
+
+// Visits the free vertices of `slots` (`vertices` of them, 1 to the set's
+// lanes, of valence `k`, pairwise apart as in one colour class) with TD and
+// the strict quality check; `reference` and `quality` are the engine's
+// reference normals and quality cache by face number. A moved vertex has its
+// point and its star's qualities written; `outcome` receives a
+// Fan_visit_outcome for each of them. The lanes beyond `vertices` repeat the
+// first vertex and write nothing.
+template <class Compact>
+__attribute__((target(CGAL_SMI_FAN_KERNEL_TARGET))) void
+CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t vertices, std::size_t k,
+                         const Vec3f* reference, double* quality, int* outcome, double positive_margin)
+{
+  using namespace CGAL_SMI_FAN_KERNEL_OPS;
+  constexpr std::size_t K_max = fan_batch_max_valence;
+  // The patch of each lane, place by place (0: the vertex, 1 + i: ring entry i),
+  // coordinate by coordinate, lane by lane: one register per place and coordinate.
+  alignas(64) double P[K_max + 1][3][L];
+  alignas(64) double N[K_max][3][L]; // the reference normal of each star face
+  alignas(64) double Q[K_max][L];    // the cached quality of each star face
+  std::uint32_t self[L], rotations[L];
+  const std::uint32_t* ring[L];
+  const std::uint32_t* star[L];
+  for(std::size_t l = 0; l < L; ++l)
+  {
+    const std::uint32_t slot = slots[l < vertices ? l : 0];
+    self[l] = cm.free_index(slot);
+    ring[l] = cm.ring(slot).begin();
+    star[l] = cm.star(slot).begin();
+    rotations[l] = cm.star_places(slot).rotations;
+  }
+  // Place by place, the lanes' values go into a register each, then into the
+  // arrays: written lane by lane, each vector read of the arrays waited for
+  // the stores that it could not take its value from (issue 6: `perf` put
+  // about a quarter of the batch on these first loads; a call took about 3 %
+  // less at 828,673 vertices with the registers).
+  {
+    Vec3 v[L];
+    for(std::size_t l = 0; l < L; ++l) v[l] = cm.point(self[l]);
+    store_by_coordinate(P[0], v);
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      for(std::size_t l = 0; l < L; ++l) v[l] = cm.point(ring[l][i]);
+      store_by_coordinate(P[i + 1], v);
+    }
+    for(std::size_t j = 0; j < k; ++j)
+    {
+      for(std::size_t l = 0; l < L; ++l) v[l] = Vec3(reference[star[l][j]]);
+      store_by_coordinate(N[j], v);
+      store(Q[j], entries_of_rows(quality, star, j));
+    }
+  }
+
+  const Vector zero = set1(0.), one = set1(1.0), half = set1(0.5);
+  const Vector infinity = set1(HUGE_VAL);
+
+  // --- trapezium_position(), lane by lane ---
+  const Vector p0x = load(P[0][0]), p0y = load(P[0][1]), p0z = load(P[0][2]);
+  Vector dx[K_max], dy[K_max], dz[K_max], best_cosine[K_max], best[K_max];
+  const Vector none = set1(double(k));
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const Vector ex = sub(load(P[i + 1][0]), p0x), ey = sub(load(P[i + 1][1]), p0y), ez = sub(load(P[i + 1][2]), p0z);
+    const Vector l = square_root(dot3(ex, ey, ez, ex, ey, ez));
+    const Vector inverse = select(set1(std::nan("")), divide(one, l), greater(l, zero));
+    dx[i] = mul(ex, inverse);
+    dy[i] = mul(ey, inverse);
+    dz[i] = mul(ez, inverse);
+    best_cosine[i] = set1(2.);
+    best[i] = none;
+  }
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    Vector widest = best_cosine[i], partner = best[i];
+    const Vector at_i = set1(double(i));
+    for(std::size_t j = i + 1; j < k; ++j)
+    {
+      const Vector cosine = dot3(dx[i], dy[i], dz[i], dx[j], dy[j], dz[j]);
+      const Mask for_i = less(cosine, widest), for_j = less(cosine, best_cosine[j]);
+      widest = select(widest, cosine, for_i);
+      partner = select(partner, set1(double(j)), for_i);
+      best_cosine[j] = select(best_cosine[j], cosine, for_j);
+      best[j] = select(best[j], at_i, for_j);
+    }
+    best_cosine[i] = widest;
+    best[i] = partner;
+  }
+  Vector sx = zero, sy = zero, sz = zero, count = zero;
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const Mask has = not_equal(best[i], none);
+    // The partner's place, 1 + j (place 1 where there is none, never used).
+    const Vector place = select(one, add(best[i], one), has);
+    const Vector bx = at_places(&P[0][0][0], place), by = at_places(&P[0][1][0], place),
+                 bz = at_places(&P[0][2][0], place);
+    const Vector ax = load(P[i + 1][0]), ay = load(P[i + 1][1]), az = load(P[i + 1][2]);
+    const Vector chx = sub(ax, bx), chy = sub(ay, by), chz = sub(az, bz);
+    const Vector chord_sq = dot3(chx, chy, chz, chx, chy, chz);
+    const Mask ok = both(has, greater(chord_sq, zero));
+    const Vector mx = mul(add(ax, bx), half), my = mul(add(ay, by), half), mz = mul(add(az, bz), half);
+    const Vector t = divide(dot3(sub(mx, p0x), sub(my, p0y), sub(mz, p0z), chx, chy, chz), chord_sq);
+    sx = select(sx, add(sx, add(p0x, mul(chx, t))), ok);
+    sy = select(sy, add(sy, add(p0y, mul(chy, t))), ok);
+    sz = select(sz, add(sz, add(p0z, mul(chz, t))), ok);
+    count = select(count, add(count, one), ok);
+  }
+  const Vector inverse_count = divide(one, count);
+  const Vector cx = mul(sx, inverse_count), cy = mul(sy, inverse_count), cz = mul(sz, inverse_count);
+  // A candidate: one at least, finite, and not where the vertex is.
+  const Mask same = both(both(equal(cx, p0x), equal(cy, p0y)), equal(cz, p0z));
+  const Mask moves = but_not(both(greater(count, zero), both(finite(cx), both(finite(cy), finite(cz)))), same);
+
+  // --- the strict quality check ---
+  Vector least = infinity;
+  for(std::size_t j = 0; j < k; ++j) least = minimum(load(Q[j]), least); // q < least ? q : least
+  const Mask checked = greater(least, zero); // else the one-by-one visit (untangling)
+  const double K4 = 4. * std::sqrt(3.);
+  const Vector k4 = set1(K4), margin = set1(positive_margin);
+  Mask passes = both(moves, checked);
+  alignas(64) double after[K_max][L];
+  for(std::size_t j = 0; j < k; ++j)
+  {
+    const std::array<std::uint8_t, 2> p = Compact::fan_places(j, k);
+    const Vector v1x = load(P[p[0]][0]), v1y = load(P[p[0]][1]), v1z = load(P[p[0]][2]);
+    const Vector v2x = load(P[p[1]][0]), v2y = load(P[p[1]][1]), v2z = load(P[p[1]][2]);
+    // Where the vertex stands among the face's corners (see Star_places).
+    const Vector at = rotation_of_face(rotations, j);
+    const Mask m0 = equal(at, zero), m1 = equal(at, one);
+    // Corners a, b, c: at 0 (vertex, p0, p1), at 1 (p1, vertex, p0), at 2 (p0, p1, vertex).
+    const Vector ax = select(select(v1x, v2x, m1), cx, m0), ay = select(select(v1y, v2y, m1), cy, m0),
+                 az = select(select(v1z, v2z, m1), cz, m0);
+    const Vector bx = select(select(v2x, cx, m1), v1x, m0), by = select(select(v2y, cy, m1), v1y, m0),
+                 bz = select(select(v2z, cz, m1), v1z, m0);
+    const Vector qx = select(select(cx, v1x, m1), v2x, m0), qy = select(select(cy, v1y, m1), v2y, m0),
+                 qz = select(select(cz, v1z, m1), v2z, m0);
+    // triangle_signed_quality(a, b, c, n)
+    const Vector ux = sub(bx, ax), uy = sub(by, ay), uz = sub(bz, az);
+    const Vector cbx = sub(qx, bx), cby = sub(qy, by), cbz = sub(qz, bz);
+    const Vector acx = sub(ax, qx), acy = sub(ay, qy), acz = sub(az, qz);
+    const Vector sum_sq =
+      add(add(dot3(ux, uy, uz, ux, uy, uz), dot3(cbx, cby, cbz, cbx, cby, cbz)), dot3(acx, acy, acz, acx, acy, acz));
+    const Vector wx = sub(qx, ax), wy = sub(qy, ay), wz = sub(qz, az);
+    const Vector nx = sub(mul(uy, wz), mul(uz, wy)), ny = sub(mul(uz, wx), mul(ux, wz)), nz = sub(mul(ux, wy), mul(uy, wx));
+    const Vector area = mul(half, dot3(nx, ny, nz, load(N[j][0]), load(N[j][1]), load(N[j][2])));
+    const Vector ratio = divide(mul(k4, area), sum_sq);
+    const Vector q = select(zero, ratio, both(greater(sum_sq, zero), finite(ratio)));
+    store(after[j], q);
+    // A positive face stays above its own quality or the margin, whichever is less,
+    // and every face rises above the star's old minimum.
+    const Vector old_q = load(Q[j]);
+    const Vector bar = minimum(margin, old_q); // std::min(old_q, margin)
+    const Mask falls = but_not(greater(old_q, zero), greater(q, bar));
+    passes = but_not(passes, either(falls, not_greater(q, least)));
+  }
+  alignas(64) double candidate[3][L];
+  store(candidate[0], cx);
+  store(candidate[1], cy);
+  store(candidate[2], cz);
+  const unsigned moves_bits = bits(moves), checked_bits = bits(checked), passes_bits = bits(passes);
+  for(std::size_t l = 0; l < vertices; ++l)
+  {
+    const unsigned bit = 1u << l;
+    if(!(moves_bits & bit))
+      outcome[l] = FAN_VISIT_NO_CANDIDATE;
+    else if(!(checked_bits & bit))
+      outcome[l] = FAN_VISIT_ONE_BY_ONE;
+    else if(!(passes_bits & bit))
+      outcome[l] = FAN_VISIT_REFUSED;
+    else
+    {
+      outcome[l] = FAN_VISIT_MOVED;
+      cm.set_point(self[l], Vec3(candidate[0][l], candidate[1][l], candidate[2][l]));
+      for(std::size_t j = 0; j < k; ++j) quality[star[l][j]] = after[j][l];
+    }
+  }
+}
