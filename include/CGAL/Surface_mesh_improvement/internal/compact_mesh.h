@@ -637,9 +637,14 @@ public:
       }
     };
     const std::size_t n = candidates.size();
-    // Chunks of 1024 to 8192 candidates, about 16 of them on a small mesh so
-    // that the threads get even shares (the records do not depend on it).
-    const std::size_t chunk = (std::min)(std::size_t(8192), (std::max)(std::size_t(1024), n / 16));
+    // About 16 chunks, of at least 1024 candidates, so that the threads get
+    // even shares (the records do not depend on it). Not more on a large
+    // mesh: the parts are then blocks of megabytes, which take huge pages
+    // (see advise_huge_pages()), where chunks of at most 8192 candidates made
+    // hundreds of small ones, fresh memory in the worker threads' heaps at
+    // every call (issue 6: at 3,314,177 vertices on 2 threads, 33,000 to
+    // 36,000 page faults a call instead of 46,000 to 51,000).
+    const std::size_t chunk = (std::max)(std::size_t(1024), n / 16);
 #ifdef CGAL_LINKED_WITH_TBB
     if(parallel && n > chunk)
     {
