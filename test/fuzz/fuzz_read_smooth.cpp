@@ -7,7 +7,7 @@
 // 2 and a one-line message; anything else that escapes is a crash. Input it
 // accepts is smoothed, and abort() is called when
 //   - a face with positive signed quality before (along the input's reference
-//     normals) has a non-positive one after,
+//     normals), above the flatness of rounding, has a non-positive one after,
 //   - the smallest quality over all faces drops (strict acceptance: a move
 //     raises the minimum of its star, and touches no other face),
 //   - a coordinate is not finite, a vertex or face count changed, or a border
@@ -139,8 +139,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if(measurable)
   {
     const std::vector<double> after = qualities(mesh, normals);
+    // A face of the input whose quality is below the engine's margin
+    // (positive_quality_margin, 1e-12) is flat to rounding: its sign depends
+    // on the last bits of the reference normal, which the engine keeps in
+    // single precision and this measure normalizes again in double. The
+    // engine keeps such a face above its own quality in its frame, and this
+    // frame can still read zero (seen: an input quad at 1.2e-19 moved to
+    // 9.9e-19 by the engine, read 0 here; corpus obj_flat_quad_corner_in_the_input).
+    // Every face above the margin must stay positive.
     for(std::size_t i = 0; i < before.size(); ++i)
-      if(before[i] > 0 && !(after[i] > 0)) violated("a face with positive quality became non-positive");
+      if(before[i] > SMI::internal::positive_quality_margin && !(after[i] > 0))
+        violated("a face with positive quality became non-positive");
     if(minimum(after) < minimum(before)) violated("the smallest face quality dropped");
   }
   std::size_t i = 0;
