@@ -89,7 +89,7 @@ inline bool fan_batches_available()
 inline std::size_t widest_fan_batch()
 {
 #ifdef CGAL_SMI_FAN_BATCH_AVX512
-  static const bool wide = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2");
+  static const bool wide = fan_batches_available() && __builtin_cpu_supports("avx512f");
   if(wide) return 8;
 #endif
   return fan_batches_available() ? 4 : 0;
