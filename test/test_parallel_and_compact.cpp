@@ -24,6 +24,7 @@
 #include <fstream>
 #include <list>
 #include <map>
+#include <random>
 #include <sstream>
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -862,7 +863,89 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
     EXPECT_EQ(diagonals > 0, mp == &quads || mp == &mixed) << name;
   }
 }
+
 #endif
+
+// Border vertices walked and then dropped, some of them before the first
+// one kept: the star rows (which differ from the ring rows in size only at
+// such vertices) are the faces around each kept vertex, read from the mesh,
+// and the rings the other corners of those faces, on one thread and on two,
+// and again after the rows are rearranged. (The star row starts are kept only
+// from the first unlike row on while the walks run.)
+TEST(CompactEngine, DroppedBorderVerticesLeaveTheStarRowsOfTheKeptOnes)
+{
+  Mesh triangles, quads, mixed;
+  make_record_test_meshes(140, triangles, quads, mixed);
+  for(Mesh* mp : {&triangles, &quads})
+    for(const int kept_border : {0, 1}) // no border vertex kept, or one in three
+    {
+      Mesh& m = *mp;
+      const std::string name = std::string(mp == &triangles ? "triangles" : "quads") + (kept_border ? ", some border" : "");
+      using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
+                                                  decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
+      std::size_t dropped = 0, border_kept = 0;
+      const auto keep = [&](vertex_descriptor v, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>&) {
+        return !kind.on_border || (kept_border && std::size_t(v) % 3 == 0);
+      };
+      // Shuffled, so that border vertices, dropped and kept, come between
+      // interior ones, and the first kept one long after the first candidate.
+      std::vector<vertex_descriptor> candidates(vertices(m).begin(), vertices(m).end());
+      std::shuffle(candidates.begin(), candidates.end(), std::mt19937(7));
+      std::size_t first_kept_border = candidates.size();
+      for(std::size_t i = candidates.size(); i-- > 0;)
+        if(m.is_border(candidates[i]) && std::size_t(candidates[i]) % 3 == 0) first_kept_border = i;
+      if(kept_border) ASSERT_GT(first_kept_border, 50u) << name;
+      for(auto v : candidates)
+        if(m.is_border(v))
+        {
+          Compact::Vertex_kind border;
+          border.on_border = true;
+          std::array<std::uint32_t, 2> no_curve{};
+          (keep(v, border, no_curve) ? border_kept : dropped) += 1;
+        }
+      ASSERT_GT(dropped, 0u) << name;
+      ASSERT_EQ(border_kept > 0, kept_border == 1) << name;
+      const auto check = [&](const Compact& c, const std::string& what) {
+        for(std::size_t slot = 0; slot < c.number_of_free_vertices(); ++slot)
+        {
+          const vertex_descriptor v = c.free_vertex(slot);
+          std::vector<std::uint32_t> faces_of_v, corners, star(c.star(slot).begin(), c.star(slot).end()),
+            ring(c.ring(slot).begin(), c.ring(slot).end());
+          for(auto f : faces_around_target(halfedge(v, m), m))
+            if(f != boost::graph_traits<Mesh>::null_face())
+            {
+              faces_of_v.push_back(std::uint32_t(get(CGAL::face_index, m, f)));
+              for(auto w : vertices_around_face(halfedge(f, m), m))
+                if(w != v) corners.push_back(std::uint32_t(get(CGAL::vertex_index, m, w)));
+            }
+          std::sort(faces_of_v.begin(), faces_of_v.end());
+          std::sort(star.begin(), star.end());
+          ASSERT_EQ(star, faces_of_v) << name << ", " << what << ", slot " << slot;
+          std::sort(corners.begin(), corners.end());
+          corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+          std::sort(ring.begin(), ring.end());
+          ASSERT_EQ(ring, corners) << name << ", " << what << ", slot " << slot;
+        }
+      };
+      for(const bool parallel : {false, true})
+      {
+#ifdef CGAL_LINKED_WITH_TBB
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, parallel ? 2 : 1);
+#endif
+        const std::string what = parallel ? "2 threads" : "1 thread";
+        Compact c(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m), get(CGAL::face_index, m), parallel);
+        c.add_free_vertices(candidates, [](Mesh::Halfedge_index) { return false; }, keep, parallel, 7);
+        ASSERT_EQ(c.number_of_free_vertices(), num_vertices(m) - dropped) << name << ", " << what;
+        check(c, what);
+        SMI::internal::Large_array<std::uint32_t> order(c.number_of_free_vertices());
+        for(std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(order.size() - 1 - i);
+        const vertex_descriptor last = c.free_vertex(order.size() - 1);
+        c.reorder_free_vertices(order, parallel);
+        ASSERT_EQ(c.free_vertex(0), last) << name << ", " << what;
+        check(c, what + ", reversed");
+      }
+    }
+}
 
 // The per-vertex and per-face arrays of a call ask the kernel for huge pages
 // (large_array.h, issue 6): the mapping that holds a large one carries the

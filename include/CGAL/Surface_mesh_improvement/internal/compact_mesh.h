@@ -289,11 +289,28 @@ public:
     // star.start is empty while every row has as many star entries as ring
     // entries (a closed fan, or an interior quad-free vertex): ring.start then
     // serves both (issue 6: memory). `unlike_rows` counts the rows that differ.
+    // Otherwise star.start[k] is where star row star_rows_from + k starts: the
+    // rows before the first unlike one start where their ring rows do. The
+    // starts of those rows are copied in only when all rows are rearranged
+    // (full_star_starts()): a border vertex recorded, then found fixed and
+    // dropped, used to copy every row start before it, then give the copy
+    // back (issue 6: at 828,673 vertices, about 1.3 GB copied in the walks).
     Index_rows star;
+    std::size_t star_rows_from = 0;
     std::size_t unlike_rows = 0;
     Free_vertex_records() { star.start.clear(); }
 
-    std::uint32_t star_begin(std::size_t slot) const { return star.start.empty() ? ring.start[slot] : star.start[slot]; }
+    std::uint32_t star_begin(std::size_t slot) const
+    {
+      return slot < star_rows_from || star.start.empty() ? ring.start[slot] : star.start[slot - star_rows_from];
+    }
+    // star.start with an entry for every row (star_rows_from 0), unless empty.
+    void full_star_starts()
+    {
+      if(star_rows_from == 0) return;
+      star.start.insert(star.start.begin(), ring.start.begin(), ring.start.begin() + star_rows_from);
+      star_rows_from = 0;
+    }
     Index_span star_row(std::size_t slot) const
     {
       return {star.values.data() + star_begin(slot), star.values.data() + star_begin(slot + 1)};
@@ -378,9 +395,13 @@ public:
       // fixed, must not cost every later one).
       if(!star.start.empty())
       {
-        const bool unlike = star.start[slot + 1] - star.start[slot] != ring.start[slot + 1] - ring.start[slot];
+        const bool unlike = star_begin(slot + 1) - star_begin(slot) != ring.start[slot + 1] - ring.start[slot];
         star.start.pop_back();
-        if(unlike && --unlike_rows == 0) Large_array<std::uint32_t>().swap(star.start);
+        if(unlike && --unlike_rows == 0)
+        {
+          Large_array<std::uint32_t>().swap(star.start);
+          star_rows_from = 0;
+        }
       }
       ring.values.resize(ring.start[slot]);
       if(!joined_by_edge.empty()) joined_by_edge.resize(ring.start[slot]);
@@ -402,6 +423,7 @@ public:
     void reorder(const Large_array<std::uint32_t>& order, bool parallel)
     {
       const std::size_t n = order.size();
+      full_star_starts();
       // Per-slot arrays (lazy ones stay empty).
       const auto per_slot = [&](auto& values) {
         if(values.empty()) return;
@@ -555,7 +577,10 @@ public:
       else
       {
         for(Free_vertex_records& p : parts)
+        {
           if(p.star.start.empty()) p.star.start = p.ring.start;
+          p.full_star_starts();
+        }
         r.star.start.assign(1, 0);
         join_rows(&Free_vertex_records::star, star_at);
       }
@@ -1238,7 +1263,9 @@ private:
       r.star.start.push_back(std::uint32_t(r.star.values.size()));
     else if(unlike)
     {
-      r.star.start.assign(r.ring.start.begin(), r.ring.start.end() - 1); // the rows so far are alike
+      // The rows so far are alike: this one starts where its ring row does.
+      r.star_rows_from = r.free_index.size();
+      r.star.start.push_back(r.ring.start[r.star_rows_from]);
       r.star.start.push_back(std::uint32_t(r.star.values.size()));
     }
     r.unlike_rows += unlike;
