@@ -289,18 +289,23 @@ public:
     // star.start is empty while every row has as many star entries as ring
     // entries (a closed fan, or an interior quad-free vertex): ring.start then
     // serves both (issue 6: memory). `unlike_rows` counts the rows that differ.
-    // Otherwise star.start[k] is where star row star_rows_from + k starts: the
-    // rows before the first unlike one start where their ring rows do. The
-    // starts of those rows are copied in only when all rows are rearranged
-    // (full_star_starts()): a border vertex recorded, then found fixed and
-    // dropped, used to copy every row start before it, then give the copy
-    // back (issue 6: at 828,673 vertices, about 1.3 GB copied in the walks).
+    // While the walks of add_free_vertices() run, star.start[k] is where star
+    // row star_rows_from + k starts: the rows before the first unlike one
+    // start where their ring rows do, and their starts are copied in once,
+    // when the walks are done (full_star_starts()). A border vertex recorded,
+    // then found fixed and dropped, used to copy every row start before it,
+    // then give the copy back (issue 6: at 828,673 vertices, about 1.3 GB
+    // copied in the walks). Out of the walks, star.start is empty or has an
+    // entry for every row, and star_begin() needs no test of star_rows_from
+    // (a visit reads it several times).
     Index_rows star;
     std::size_t star_rows_from = 0;
     std::size_t unlike_rows = 0;
     Free_vertex_records() { star.start.clear(); }
 
-    std::uint32_t star_begin(std::size_t slot) const
+    std::uint32_t star_begin(std::size_t slot) const { return star.start.empty() ? ring.start[slot] : star.start[slot]; }
+    // star_begin() while the walks run.
+    std::uint32_t star_begin_in_walks(std::size_t slot) const
     {
       return slot < star_rows_from || star.start.empty() ? ring.start[slot] : star.start[slot - star_rows_from];
     }
@@ -389,13 +394,14 @@ public:
     void drop_last()
     {
       const std::size_t slot = free_index.size() - 1;
-      const std::uint32_t star_first = star_begin(slot);
+      const std::uint32_t star_first = star_begin_in_walks(slot);
       // Back to shared row starts, and to no stored places, when the last
       // vertex that needed them goes (a border vertex recorded, then found
       // fixed, must not cost every later one).
       if(!star.start.empty())
       {
-        const bool unlike = star_begin(slot + 1) - star_begin(slot) != ring.start[slot + 1] - ring.start[slot];
+        const bool unlike =
+          star_begin_in_walks(slot + 1) - star_begin_in_walks(slot) != ring.start[slot + 1] - ring.start[slot];
         star.start.pop_back();
         if(unlike && --unlike_rows == 0)
         {
@@ -423,7 +429,6 @@ public:
     void reorder(const Large_array<std::uint32_t>& order, bool parallel)
     {
       const std::size_t n = order.size();
-      full_star_starts();
       // Per-slot arrays (lazy ones stay empty).
       const auto per_slot = [&](auto& values) {
         if(values.empty()) return;
@@ -577,10 +582,7 @@ public:
       else
       {
         for(Free_vertex_records& p : parts)
-        {
           if(p.star.start.empty()) p.star.start = p.ring.start;
-          p.full_star_starts();
-        }
         r.star.start.assign(1, 0);
         join_rows(&Free_vertex_records::star, star_at);
       }
@@ -617,6 +619,9 @@ public:
     Halfedges_in around;
     gather_halfedges_in(&v, 1, &around);
     record(r_, v, around, is_curve_edge, kind);
+    // The records of one vertex at a time are read at once (star_begin()):
+    // here a dropped unlike vertex still costs a copy of the row starts.
+    r_.full_star_starts();
     if(slot_of_index_.empty()) slot_of_index_.assign(points_.size(), no_slot);
     slot_of_index_[r_.free_index.back()] = std::uint32_t(r_.free_index.size() - 1);
     return r_.free_index.size() - 1;
@@ -660,6 +665,7 @@ public:
             r.set_curve(r.free_index.size() - 1, curve[0], curve[1]);
         }
       }
+      r.full_star_starts();
     };
     const std::size_t n = candidates.size();
     // About 16 chunks, of at least 1024 candidates, so that the threads get
