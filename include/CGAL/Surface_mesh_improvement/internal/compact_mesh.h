@@ -379,16 +379,24 @@ public:
       layout.reserve(free_vertices);
     }
 
-    // Gives back the room reserved beyond the records (the reservation is an estimate).
+    // Gives back the room reserved beyond the records (the reservation is an
+    // estimate), array by array where it is more than a 64th of what the
+    // array holds. Giving it back copies the array into a new block: on a
+    // closed triangle mesh the estimate of the ring and star entries is
+    // nearly exact, and the copies were 40 MB of writes to fresh memory at
+    // 828,673 vertices to give back a few kilobytes (issue 6).
     void shrink_to_fit()
     {
-      for(auto* v : {&ring.start, &ring.values, &star.start, &star.values, &free_index}) v->shrink_to_fit();
-      joined_by_edge.shrink_to_fit();
-      star_corner.shrink_to_fit();
-      layout.shrink_to_fit();
-      fan_rotation.shrink_to_fit();
-      free_vertex.shrink_to_fit();
-      curve.shrink_to_fit();
+      const auto shrink = [](auto& v) {
+        if(v.capacity() - v.size() > v.size() / 64) v.shrink_to_fit();
+      };
+      for(auto* v : {&ring.start, &ring.values, &star.start, &star.values, &free_index}) shrink(*v);
+      shrink(joined_by_edge);
+      shrink(star_corner);
+      shrink(layout);
+      shrink(fan_rotation);
+      shrink(free_vertex);
+      shrink(curve);
     }
 
     void drop_last()
