@@ -883,26 +883,22 @@ TEST(CompactEngine, DroppedBorderVerticesLeaveTheStarRowsOfTheKeptOnes)
       const std::string name = std::string(mp == &triangles ? "triangles" : "quads") + (kept_border ? ", some border" : "");
       using Compact = SMI::internal::Compact_mesh<Mesh, decltype(get(CGAL::vertex_point, m)),
                                                   decltype(get(CGAL::vertex_index, m)), decltype(get(CGAL::face_index, m))>;
-      std::size_t dropped = 0, border_kept = 0;
+      const auto border_vertex_kept = [&](vertex_descriptor v) { return kept_border && std::size_t(v) % 3 == 0; };
       const auto keep = [&](vertex_descriptor v, const Compact::Vertex_kind& kind, std::array<std::uint32_t, 2>&) {
-        return !kind.on_border || (kept_border && std::size_t(v) % 3 == 0);
+        return !kind.on_border || border_vertex_kept(v);
       };
       // Shuffled, so that border vertices, dropped and kept, come between
       // interior ones, and the first kept one long after the first candidate.
       std::vector<vertex_descriptor> candidates(vertices(m).begin(), vertices(m).end());
       std::shuffle(candidates.begin(), candidates.end(), std::mt19937(7));
-      std::size_t first_kept_border = candidates.size();
-      for(std::size_t i = candidates.size(); i-- > 0;)
-        if(m.is_border(candidates[i]) && std::size_t(candidates[i]) % 3 == 0) first_kept_border = i;
+      std::size_t dropped = 0, border_kept = 0, first_kept_border = candidates.size();
+      for(std::size_t i = 0; i < candidates.size(); ++i)
+      {
+        if(!m.is_border(candidates[i])) continue;
+        if(!border_vertex_kept(candidates[i])) ++dropped;
+        else if(border_kept++ == 0) first_kept_border = i;
+      }
       if(kept_border) ASSERT_GT(first_kept_border, 50u) << name;
-      for(auto v : candidates)
-        if(m.is_border(v))
-        {
-          Compact::Vertex_kind border;
-          border.on_border = true;
-          std::array<std::uint32_t, 2> no_curve{};
-          (keep(v, border, no_curve) ? border_kept : dropped) += 1;
-        }
       ASSERT_GT(dropped, 0u) << name;
       ASSERT_EQ(border_kept > 0, kept_border == 1) << name;
       const auto check = [&](const Compact& c, const std::string& what) {
