@@ -63,7 +63,12 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   const std::size_t face_count = cm.number_of_face_indices();
   const auto stored = [](const Vec3& n) { return Vec3f(n); }; // rounded to single precision
   Reference_normals_of<Normal> result;
-  result.normal_of_face.assign(face_count, Normal());
+  // Grown unwritten (Vec3f is trivial): the loop by blocks below writes every
+  // entry, on all threads, so that it also touches the fresh pages first
+  // (issue 6: zeroing them first took about 10 ms of a 1-thread call at
+  // 828,673 vertices).
+  static_assert(std::is_trivially_default_constructible<Normal>::value, "grown unwritten");
+  result.normal_of_face.resize(face_count);
 
   // The unit normals go straight into the result (a sound face keeps its own);
   // the vector areas are recomputed where needed, for the rare unsound faces:
@@ -76,7 +81,7 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   // along its own normal, is settled here, while its corners are at hand:
   // read again face by face further down, they were cache misses of their
   // own on a large mesh (issue 6).
-  Large_array<char> sound(face_count, 0);
+  Large_array<char> sound(face_count); // unwritten: the same loop writes every entry
   constexpr std::size_t block = 4096;
   Large_array<Vec3> block_area((face_count + block - 1) / block);
   for_each_index(block_area.size(), parallel, 1, [&](std::size_t b) {

@@ -32,9 +32,12 @@ struct Vec3
 
 // A unit vector kept for a whole call in single precision (the reference
 // normals of the quality check: one per face, issue 6). It is read as a Vec3.
+// Trivial, so that a Large_array of them grows unwritten (see
+// Huge_page_allocator::construct()) where a loop writes every entry next:
+// `Vec3f()` is still the zero vector, `Vec3f v;` is not.
 struct Vec3f
 {
-  float x = 0, y = 0, z = 0;
+  float x, y, z;
 
   Vec3f() = default;
   explicit Vec3f(const Vec3& v) : x(float(v.x)), y(float(v.y)), z(float(v.z)) {}
