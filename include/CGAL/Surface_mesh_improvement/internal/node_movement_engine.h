@@ -434,6 +434,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   const auto number_star_faces = [&]() {
     if(!cm.face_corners_released()) return;
     const Large_array<std::uint32_t> new_number = cm.renumber_star_faces(&numbered_before, quality_block);
+    // Grown unwritten (Vec3f is trivial): every new number is some face's, so the loop writes every entry.
     Large_array<Vec3f> renumbered(cm.number_of_face_indices());
     for_each_index(new_number.size(), settings.parallel, [&](std::size_t f) {
       if(new_number[f] != Compact::no_slot) renumbered[new_number[f]] = reference[f];

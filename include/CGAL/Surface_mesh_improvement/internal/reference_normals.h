@@ -66,7 +66,7 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   // Grown unwritten (Vec3f is trivial): the loop by blocks below writes every
   // entry, on all threads, so that it also touches the fresh pages first
   // (issue 6: zeroing them first took about 10 ms of a 1-thread call at
-  // 828,673 vertices).
+  // 828,673 vertices, mostly page faults, which now fall in that loop).
   static_assert(std::is_trivially_default_constructible<Normal>::value, "grown unwritten");
   result.normal_of_face.resize(face_count);
 
