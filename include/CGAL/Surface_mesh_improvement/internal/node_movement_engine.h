@@ -239,6 +239,12 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   Compact cm(pmesh, vpm, vim, fim, settings.parallel);
   // The caller's vertices that may move: not constrained, not isolated, each once.
   Large_array<vertex_descriptor> candidates;
+  // With settings.parallel, room for one per vertex index at once (freed
+  // after the walks, long before the peak of the call): grown by doubling,
+  // the list took 4.3 to 5.5 ms of a 2-thread call at 828,673 vertices,
+  // against 1.3 to 1.6 ms on 1 thread, on fresh pages of the calling thread
+  // (issue 6). On 1 thread the reservation made no gain.
+  if(settings.parallel) candidates.reserve(cm.number_of_vertex_indices());
   {
     Large_array<char> listed(cm.number_of_vertex_indices(), 0);
     for(vertex_descriptor v : vertex_range)
@@ -518,15 +524,20 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // stamps order the moves as a one-thread run makes them.
   // The normal bound reads two rings out: with it, every vertex is visited.
   const bool may_skip = !bound_normals;
-  Large_array<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0, 0);
+  // Both arrays are grown unwritten and given their first values on all
+  // threads, below (issue 6: zeroed here, on the calling thread, their fresh
+  // pages took about 5 ms more of a 2-thread call at 828,673 vertices).
+  Large_array<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0);
+  for_each_index(moved_at.size(), settings.parallel, [&](std::size_t i) { moved_at[i] = 0; });
   struct Settled // 8 bytes: one per free vertex, so it counts in the peak memory of a call (issue 6)
   {
-    std::uint32_t since = 0;   // the sweep of the visit that moved nothing; 0 when not settled
-    std::uint16_t bounded = 0; // how many tries the bounds refused in it (a visit makes at most a few hundred)
-    std::int8_t outcome = 0;   // what that visit returned (0 or -1)
-    std::uint8_t batch_valence = 0; // fan_batch_valence() of the slot, when batches run (else 0)
+    std::uint32_t since;         // the sweep of the visit that moved nothing; 0 when not settled
+    std::uint16_t bounded;       // how many tries the bounds refused in it (a visit makes at most a few hundred)
+    std::int8_t outcome;         // what that visit returned (0 or -1)
+    std::uint8_t batch_valence;  // fan_batch_valence() of the slot, when batches run (else 0)
   };
-  Large_array<Settled> settled(may_skip ? n_free : 0);
+  static_assert(std::is_trivially_default_constructible<Settled>::value, "grown unwritten");
+  Large_array<Settled> settled(may_skip ? n_free : 0); // every entry is written before the passes (below)
   std::uint32_t sweep = 0; // the last class sweep of the previous round, from 0
   auto ring_moved_since = [&](std::uint32_t slot, std::uint32_t since) {
     for(std::uint32_t w : cm.ring(slot))
@@ -820,12 +831,12 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
               settings.acceptance == Acceptance::STRICT && settings.step_halvings == 0 &&
               settings.step_extensions == 0 && !settings.centroid_fallback && !bound_deviation && !bound_normals &&
               creases.empty();
-  // Which slots a batch can visit, worked out once per call: the batching
-  // loop below asks for every visit (issue 6: about 1 % of a call at 12,977
-  // vertices).
-  if(batches)
-    for_each_index(n_free, settings.parallel,
-                   [&](std::size_t slot) { settled[slot].batch_valence = std::uint8_t(fan_batch_valence(cm, slot)); });
+  // Every slot starts unsettled; which slots a batch can visit is worked out
+  // once per call, in the same loop: the batching loop below asks for every
+  // visit (issue 6: about 1 % of a call at 12,977 vertices).
+  for_each_index(settled.size(), settings.parallel, [&](std::size_t slot) {
+    settled[slot] = Settled{0, 0, 0, std::uint8_t(batches ? fan_batch_valence(cm, slot) : 0)};
+  });
   // The vertices of one class sweep waiting for a batch, by valence.
   struct Waiting_fans
   {
