@@ -525,8 +525,9 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // The normal bound reads two rings out: with it, every vertex is visited.
   const bool may_skip = !bound_normals;
   // Both arrays are grown unwritten and given their first values on all
-  // threads, below (issue 6: zeroed here, on the calling thread, their fresh
-  // pages took about 5 ms more of a 2-thread call at 828,673 vertices).
+  // threads: moved_at here, settled once `batches` is known, below (issue 6:
+  // zeroed here, on the calling thread, their fresh pages took about 5 ms
+  // more of a 2-thread call at 828,673 vertices than of a 1-thread one).
   Large_array<std::uint32_t> moved_at(may_skip ? cm.number_of_vertex_indices() : 0);
   for_each_index(moved_at.size(), settings.parallel, [&](std::size_t i) { moved_at[i] = 0; });
   struct Settled // 8 bytes: one per free vertex, so it counts in the peak memory of a call (issue 6)
