@@ -80,6 +80,8 @@ public:
     for(auto v : vertices(pmesh)) p_[get(vim, v)] = to_vec3(get(vpm, v));
   }
   Vec3 read(std::size_t i) const { return p_[i]; }
+  // The three doubles of point i, x first, side by side (for the vector loads of trapezium_fan_batch.h).
+  const double* coordinates(std::size_t i) const { return &p_[i].x; }
   void write(std::size_t i, const Vec3& q) { p_[i] = q; }
   std::size_t size() const { return p_.size(); }
 
@@ -100,7 +102,8 @@ class Working_points<
                                                   typename CGAL::Surface_mesh<P>::Vertex_index, P>>::value &&
                    std::is_same<VertexIndexMap, typename boost::property_map<CGAL::Surface_mesh<P>,
                                                                              boost::vertex_index_t>::const_type>::value &&
-                   std::is_same<std::decay_t<decltype(std::declval<const P&>().x())>, double>::value>>
+                   std::is_same<decltype(std::declval<const P&>().x()), const double&>::value &&
+                   sizeof(P) == 3 * sizeof(double)>>
 {
 public:
   static constexpr bool in_place = true;
@@ -111,6 +114,8 @@ public:
     if(n_ > 0) p_ = &vpm[typename CGAL::Surface_mesh<P>::Vertex_index(0)];
   }
   Vec3 read(std::size_t i) const { return Vec3(p_[i].x(), p_[i].y(), p_[i].z()); }
+  // Such a point is its three doubles, x first (a Cartesian point of doubles: see the condition above).
+  const double* coordinates(std::size_t i) const { return &p_[i].x(); }
   void write(std::size_t i, const Vec3& q) { p_[i] = P(q.x, q.y, q.z); }
   std::size_t size() const { return n_; }
 
@@ -787,6 +792,8 @@ public:
     for(std::uint32_t w : ring(slot)) prefetch(slot_of_index_.data() + w);
   }
   Vec3 point(std::uint32_t i) const { return points_.read(i); }
+  // The three doubles of point(i), side by side.
+  const double* coordinates(std::uint32_t i) const { return points_.coordinates(i); }
   void set_point(std::uint32_t i, const Vec3& p) { points_.write(i, p); }
   // Whether set_point() changes the mesh's own points (see Working_points).
   static constexpr bool works_in_place = Working_points<PolygonMesh, VertexPointMap, VertexIndexMap>::in_place;

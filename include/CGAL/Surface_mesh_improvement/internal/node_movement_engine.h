@@ -66,7 +66,8 @@ struct Engine_settings
   // same direction are tried, and each is kept while it passes the check and
   // raises the mean quality of the star further.
   unsigned int step_extensions = 0;
-  // Four or eight TD visits at once where they can be (see trapezium_fan_batch.h):
+  // Four or eight TD visits at once where they can be, and the first measure
+  // of the star qualities four or eight stars at once (see trapezium_fan_batch.h):
   // the same result as one by one, which a test checks with this off.
   bool batch_fan_visits = true;
   // The lanes of a batch: 0 for the widest the processor runs (widest_fan_batch()),
@@ -469,13 +470,52 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   Large_array<double> quality(settings.use_safety_constraints ? reference.size() : 0);
   if(!cm.face_corners_released())
     for_each_index(quality.size(), settings.parallel, [&](std::size_t f) { quality[f] = std::nan(""); });
+  // The lanes of a batch (see Engine_settings::fan_batch_lanes). With the
+  // star faces numbered, the stars that are closed fans of triangles are
+  // measured in batches too, whatever the rule (see measure_fan_stars();
+  // issue 6: the first measure took about 50 ms of a 1-thread call at
+  // 828,673 vertices one star at a time).
+  const std::size_t widest_batch = widest_fan_batch();
+  const std::size_t lanes =
+    settings.fan_batch_lanes == 0 || settings.fan_batch_lanes > widest_batch ? widest_batch : settings.fan_batch_lanes;
+  const bool measure_in_batches = settings.batch_fan_visits && (lanes == 4 || lanes == 8) && !numbered_before.empty();
   if(settings.use_safety_constraints)
     for_each_index((n_free + quality_block - 1) / quality_block, settings.parallel, 1, [&](std::size_t block) {
       // With the faces renumbered: how many faces the rows before this one list first.
       std::uint32_t listed_before = numbered_before.empty() ? 0 : numbered_before[block];
+      // The stars waiting for a batch, by valence, and the faces each lists first (bit j for face j).
+      struct
+      {
+        std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_max_lanes];
+        int faces[fan_batch_max_valence + 1][fan_batch_max_lanes];
+        std::uint8_t count[fan_batch_max_valence + 1] = {};
+      } waiting;
+      const auto measure_batch = [&](std::size_t k) {
+#ifdef CGAL_SMI_FAN_BATCH_AVX2
+        measure_fan_stars(lanes, cm, waiting.slot[k], waiting.count[k], k, reference.data(), quality.data(),
+                          waiting.faces[k]);
+#endif
+        waiting.count[k] = 0;
+      };
       for(std::size_t slot = block * quality_block; slot < (std::min)(n_free, (block + 1) * quality_block); ++slot)
       {
         const Index_span star = cm.star(slot);
+        if(measure_in_batches)
+          if(const std::size_t k = fan_batch_valence(cm, slot))
+          {
+            int faces = 0;
+            for(std::size_t j = 0; j < k; ++j)
+              if(star[j] == listed_before)
+              {
+                faces |= 1 << j;
+                ++listed_before;
+              }
+            const std::size_t l = waiting.count[k]++;
+            waiting.slot[k][l] = std::uint32_t(slot);
+            waiting.faces[k][l] = faces;
+            if(waiting.count[k] == lanes) measure_batch(k);
+            continue;
+          }
         typename Compact::Local_corners fan_places[Compact::max_fan];
         const typename Compact::Local_corners* places =
           cm.has_star_places(slot) ? cm.star_places(slot).all(fan_places) : nullptr;
@@ -496,6 +536,8 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
         }
         listed_before += listed_here;
       }
+      for(std::size_t k = 0; k <= fan_batch_max_valence; ++k)
+        if(waiting.count[k] != 0) measure_batch(k);
     });
   Large_array<std::uint32_t>().swap(numbered_before);
   auto mean_star_quality = [&]() {
@@ -821,10 +863,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // no step control, bound, crease or observer. Each visit of a batch does
   // what decide() would; a vertex whose star holds a non-positive face goes
   // back to decide(), which may untangle it.
-  // The lanes of a batch (see Engine_settings::fan_batch_lanes).
-  const std::size_t widest_batch = widest_fan_batch();
-  const std::size_t lanes =
-    settings.fan_batch_lanes == 0 || settings.fan_batch_lanes > widest_batch ? widest_batch : settings.fan_batch_lanes;
+  // The lanes of a batch: see the first measure above.
   bool batches = false;
   if constexpr(std::is_same<PositionRule, Trapezium_rule>::value && std::is_same<Observer, No_move_observer>::value)
     batches = settings.batch_fan_visits && (lanes == 4 || lanes == 8) && rule.centroid_blend == 0 &&

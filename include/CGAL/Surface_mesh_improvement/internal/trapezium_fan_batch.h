@@ -83,13 +83,14 @@ inline bool fan_batches_available()
 }
 
 // The lanes of the widest batch this build and this processor run: 8 with
-// AVX-512 (F), 4 with AVX2, 0 without batches. (On the 2-core AMD EPYC VM of
+// AVX-512 (F and VL), 4 with AVX2, 0 without batches. (On the 2-core AMD EPYC VM of
 // the benchmark, eight lanes took the passes of a call from about 0.33 s to
 // 0.275 s at 828,673 vertices, the same positions to the bit.)
 inline std::size_t widest_fan_batch()
 {
 #ifdef CGAL_SMI_FAN_BATCH_AVX512
-  static const bool wide = fan_batches_available() && __builtin_cpu_supports("avx512f");
+  static const bool wide =
+    fan_batches_available() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   if(wide) return 8;
 #endif
   return fan_batches_available() ? 4 : 0;
@@ -120,23 +121,50 @@ using Vector = __m256d;
 using Mask = __m256d; // all bits set in a lane where it holds
 CGAL_SMI_LANE_OPERATION Vector load(const double* a) { return _mm256_load_pd(a); }
 CGAL_SMI_LANE_OPERATION void store(double* a, Vector v) { _mm256_store_pd(a, v); }
-// The x, y and z of the lanes' vectors `v` into to[0], to[1] and to[2], a register each.
-CGAL_SMI_LANE_OPERATION void store_by_coordinate(double (*to)[L], const Vec3* v)
+// The x, y and z of rows r[0 .. L-1] (x, y, z and a lane not read) into
+// to[0], to[1] and to[2]: lane l of to[c] is r[l][c].
+CGAL_SMI_LANE_OPERATION void store_by_coordinate(double (*to)[L], const __m256d* r)
 {
-  _mm256_store_pd(to[0], _mm256_set_pd(v[3].x, v[2].x, v[1].x, v[0].x));
-  _mm256_store_pd(to[1], _mm256_set_pd(v[3].y, v[2].y, v[1].y, v[0].y));
-  _mm256_store_pd(to[2], _mm256_set_pd(v[3].z, v[2].z, v[1].z, v[0].z));
+  const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
+  const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+  _mm256_store_pd(to[0], _mm256_permute2f128_pd(t0, t2, 0x20));
+  _mm256_store_pd(to[1], _mm256_permute2f128_pd(t1, t3, 0x20));
+  _mm256_store_pd(to[2], _mm256_permute2f128_pd(t0, t2, 0x31));
+}
+// The three coordinates at v[l] (doubles, or floats made doubles, exactly),
+// lane l, into to[0], to[1] and to[2]. A masked load reads the three only:
+// it neither faults nor reads past the last point of an array.
+CGAL_SMI_LANE_OPERATION void load_by_coordinate(double (*to)[L], const double* const* v)
+{
+  const __m256i three = _mm256_set_epi64x(0, -1, -1, -1);
+  __m256d r[L];
+  for(std::size_t l = 0; l < L; ++l) r[l] = _mm256_maskload_pd(v[l], three);
+  store_by_coordinate(to, r);
+}
+CGAL_SMI_LANE_OPERATION void load_by_coordinate(double (*to)[L], const float* const* v)
+{
+  const __m128i three = _mm_set_epi32(0, -1, -1, -1);
+  __m256d r[L];
+  for(std::size_t l = 0; l < L; ++l) r[l] = _mm256_cvtps_pd(_mm_maskload_ps(v[l], three));
+  store_by_coordinate(to, r);
 }
 // Lane l: table[rows[l][j]].
 CGAL_SMI_LANE_OPERATION Vector entries_of_rows(const double* table, const std::uint32_t* const* rows, std::size_t j)
 {
   return _mm256_set_pd(table[rows[3][j]], table[rows[2][j]], table[rows[1][j]], table[rows[0][j]]);
 }
-// Lane l: where the vertex stands among the corners of its face j (two bits of rotations[l]).
-CGAL_SMI_LANE_OPERATION Vector rotation_of_face(const std::uint32_t* rotations, std::size_t j)
+// The lanes' Star_places::rotations, one 32-bit integer a lane.
+using Rotations = __m128i;
+CGAL_SMI_LANE_OPERATION Rotations load_rotations(const std::uint32_t* rotations)
 {
-  return _mm256_set_pd(double((rotations[3] >> (2 * j)) & 3u), double((rotations[2] >> (2 * j)) & 3u),
-                       double((rotations[1] >> (2 * j)) & 3u), double((rotations[0] >> (2 * j)) & 3u));
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(rotations));
+}
+// Where lane l's vertex stands among the corners of its face j (two bits of
+// its rotations) is `at`: in integers, the lanes' values at once.
+CGAL_SMI_LANE_OPERATION Mask rotation_is(Rotations rotations, std::size_t j, int at)
+{
+  const __m128i two_bits = _mm_and_si128(_mm_srl_epi32(rotations, _mm_cvtsi32_si128(int(2 * j))), _mm_set1_epi32(3));
+  return _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpeq_epi32(two_bits, _mm_set1_epi32(at))));
 }
 CGAL_SMI_LANE_OPERATION Vector set1(double a) { return _mm256_set1_pd(a); }
 CGAL_SMI_LANE_OPERATION Vector add(Vector a, Vector b) { return _mm256_add_pd(a, b); }
@@ -168,13 +196,6 @@ CGAL_SMI_LANE_OPERATION Mask finite(Vector a)
   const Vector abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFFLL));
   return less(_mm256_and_pd(a, abs_mask), set1(HUGE_VAL));
 }
-// Lane l: patch[place_l * 3 * L + l], `patch` pointing at one coordinate of place 0 (see the kernel's P).
-CGAL_SMI_LANE_OPERATION Vector at_places(const double* patch, Vector place)
-{
-  const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
-  const __m128i at = _mm_add_epi32(_mm_mullo_epi32(_mm256_cvttpd_epi32(place), _mm_set1_epi32(int(3 * L))), lane);
-  return _mm256_i32gather_pd(patch, at, 8);
-}
 // Bit l set where lane l holds.
 CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(_mm256_movemask_pd(m)); }
 #undef CGAL_SMI_LANE_OPERATION
@@ -182,7 +203,7 @@ CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(_mm256_movemask_
 
 #ifdef CGAL_SMI_FAN_BATCH_AVX512
 namespace avx512 {
-#define CGAL_SMI_LANE_OPERATION __attribute__((target("avx512f,avx2"), always_inline)) inline
+#define CGAL_SMI_LANE_OPERATION __attribute__((target("avx512f,avx512vl,avx2"), always_inline)) inline
 // Products, sums, quotients and roots in the current rounding mode, through
 // the intrinsics with a rounding argument: GCC contracts the plain ones
 // into fused multiply-adds under AVX-512 (see above).
@@ -192,24 +213,48 @@ using Vector = __m512d;
 using Mask = __mmask8; // bit l for lane l
 CGAL_SMI_LANE_OPERATION Vector load(const double* a) { return _mm512_load_pd(a); }
 CGAL_SMI_LANE_OPERATION void store(double* a, Vector v) { _mm512_store_pd(a, v); }
-CGAL_SMI_LANE_OPERATION void store_by_coordinate(double (*to)[L], const Vec3* v)
+CGAL_SMI_LANE_OPERATION void store_by_coordinate(double (*to)[L], const __m256d* r)
 {
-  _mm512_store_pd(to[0], _mm512_set_pd(v[7].x, v[6].x, v[5].x, v[4].x, v[3].x, v[2].x, v[1].x, v[0].x));
-  _mm512_store_pd(to[1], _mm512_set_pd(v[7].y, v[6].y, v[5].y, v[4].y, v[3].y, v[2].y, v[1].y, v[0].y));
-  _mm512_store_pd(to[2], _mm512_set_pd(v[7].z, v[6].z, v[5].z, v[4].z, v[3].z, v[2].z, v[1].z, v[0].z));
+  // Rows l and l + 4 side by side, then the 4 x 4 transposition of AVX2 in both halves at once.
+  const __m512d z0 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[0]), r[4], 1);
+  const __m512d z1 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[1]), r[5], 1);
+  const __m512d z2 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[2]), r[6], 1);
+  const __m512d z3 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[3]), r[7], 1);
+  const __m512d t0 = _mm512_unpacklo_pd(z0, z1), t1 = _mm512_unpackhi_pd(z0, z1);
+  const __m512d t2 = _mm512_unpacklo_pd(z2, z3), t3 = _mm512_unpackhi_pd(z2, z3);
+  const __m512i first = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
+  const __m512i second = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  _mm512_store_pd(to[0], _mm512_permutex2var_pd(t0, first, t2));
+  _mm512_store_pd(to[1], _mm512_permutex2var_pd(t1, first, t3));
+  _mm512_store_pd(to[2], _mm512_permutex2var_pd(t0, second, t2));
+}
+CGAL_SMI_LANE_OPERATION void load_by_coordinate(double (*to)[L], const double* const* v)
+{
+  __m256d r[L];
+  for(std::size_t l = 0; l < L; ++l) r[l] = _mm256_maskz_loadu_pd(0x7, v[l]);
+  store_by_coordinate(to, r);
+}
+CGAL_SMI_LANE_OPERATION void load_by_coordinate(double (*to)[L], const float* const* v)
+{
+  __m256d r[L];
+  for(std::size_t l = 0; l < L; ++l) r[l] = _mm256_cvtps_pd(_mm_maskz_loadu_ps(0x7, v[l]));
+  store_by_coordinate(to, r);
 }
 CGAL_SMI_LANE_OPERATION Vector entries_of_rows(const double* table, const std::uint32_t* const* rows, std::size_t j)
 {
   return _mm512_set_pd(table[rows[7][j]], table[rows[6][j]], table[rows[5][j]], table[rows[4][j]], table[rows[3][j]],
                        table[rows[2][j]], table[rows[1][j]], table[rows[0][j]]);
 }
-CGAL_SMI_LANE_OPERATION Vector rotation_of_face(const std::uint32_t* rotations, std::size_t j)
+using Rotations = __m256i;
+CGAL_SMI_LANE_OPERATION Rotations load_rotations(const std::uint32_t* rotations)
 {
-  const unsigned shift = unsigned(2 * j);
-  return _mm512_set_pd(double((rotations[7] >> shift) & 3u), double((rotations[6] >> shift) & 3u),
-                       double((rotations[5] >> shift) & 3u), double((rotations[4] >> shift) & 3u),
-                       double((rotations[3] >> shift) & 3u), double((rotations[2] >> shift) & 3u),
-                       double((rotations[1] >> shift) & 3u), double((rotations[0] >> shift) & 3u));
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rotations));
+}
+CGAL_SMI_LANE_OPERATION Mask rotation_is(Rotations rotations, std::size_t j, int at)
+{
+  const __m256i two_bits =
+    _mm256_and_si256(_mm256_srl_epi32(rotations, _mm_cvtsi32_si128(int(2 * j))), _mm256_set1_epi32(3));
+  return _mm256_cmpeq_epi32_mask(two_bits, _mm256_set1_epi32(at));
 }
 CGAL_SMI_LANE_OPERATION Vector set1(double a) { return _mm512_set1_pd(a); }
 CGAL_SMI_LANE_OPERATION Vector add(Vector a, Vector b) { return _mm512_add_round_pd(a, b, CGAL_SMI_AS_IS); }
@@ -232,12 +277,6 @@ CGAL_SMI_LANE_OPERATION Mask both(Mask a, Mask b) { return Mask(a & b); }
 CGAL_SMI_LANE_OPERATION Mask either(Mask a, Mask b) { return Mask(a | b); }
 CGAL_SMI_LANE_OPERATION Mask but_not(Mask a, Mask b) { return Mask(a & ~b); }
 CGAL_SMI_LANE_OPERATION Mask finite(Vector a) { return less(_mm512_abs_pd(a), set1(HUGE_VAL)); }
-CGAL_SMI_LANE_OPERATION Vector at_places(const double* patch, Vector place)
-{
-  const __m256i lane = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
-  const __m256i at = _mm256_add_epi32(_mm256_mullo_epi32(_mm512_cvttpd_epi32(place), _mm256_set1_epi32(int(3 * L))), lane);
-  return _mm512_i32gather_pd(at, patch, 8);
-}
 CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(m); }
 #undef CGAL_SMI_AS_IS
 #undef CGAL_SMI_LANE_OPERATION
@@ -255,7 +294,7 @@ CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(m); }
 
 #ifdef CGAL_SMI_FAN_BATCH_AVX512
 #define CGAL_SMI_FAN_KERNEL_NAME visit_trapezium_fans_avx512
-#define CGAL_SMI_FAN_KERNEL_TARGET "avx512f,avx2"
+#define CGAL_SMI_FAN_KERNEL_TARGET "avx512f,avx512vl,avx2"
 #define CGAL_SMI_FAN_KERNEL_OPS fan_batch::avx512
 #include <CGAL/Surface_mesh_improvement/internal/trapezium_fan_batch_kernel.h>
 #undef CGAL_SMI_FAN_KERNEL_NAME
@@ -263,21 +302,50 @@ CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(m); }
 #undef CGAL_SMI_FAN_KERNEL_OPS
 #endif
 
-// A batch of `lanes` (4, or 8 where widest_fan_batch() says so): see the kernel.
-template <class Compact>
-void visit_trapezium_fans(std::size_t lanes, Compact& cm, const std::uint32_t* slots, std::size_t vertices,
-                          std::size_t k, const Vec3f* reference, double* quality, int* outcome, double positive_margin)
+// The kernel for `lanes` (4, or 8 where widest_fan_batch() says so) and valence k.
+// Valence 6, that of every vertex a Loop subdivision adds and of most of a
+// regular triangle mesh, has a kernel of its own, its loops unrolled at
+// compile time (issue 6: with the loads by vector and the partners' positions
+// kept as they are chosen, the passes of a 1-thread call at 828,673 vertices
+// went from 55-56 ms to 46-48 ms each, the same positions to the bit).
+template <bool Measure_only, class Compact>
+void run_fan_kernel(std::size_t lanes, Compact& cm, const std::uint32_t* slots, std::size_t vertices, std::size_t k,
+                    const Vec3f* reference, double* quality, int* outcome, double positive_margin)
 {
 #ifdef CGAL_SMI_FAN_BATCH_AVX512
   if(lanes == 8)
   {
-    visit_trapezium_fans_avx512(cm, slots, vertices, k, reference, quality, outcome, positive_margin);
+    if(k == 6)
+      visit_trapezium_fans_avx512<6, Measure_only>(cm, slots, vertices, k, reference, quality, outcome, positive_margin);
+    else
+      visit_trapezium_fans_avx512<0, Measure_only>(cm, slots, vertices, k, reference, quality, outcome, positive_margin);
     return;
   }
 #endif
   CGAL_precondition(lanes == 4);
   (void)lanes;
-  visit_trapezium_fans_avx2(cm, slots, vertices, k, reference, quality, outcome, positive_margin);
+  if(k == 6)
+    visit_trapezium_fans_avx2<6, Measure_only>(cm, slots, vertices, k, reference, quality, outcome, positive_margin);
+  else
+    visit_trapezium_fans_avx2<0, Measure_only>(cm, slots, vertices, k, reference, quality, outcome, positive_margin);
+}
+
+// A batch of TD visits: see the kernel.
+template <class Compact>
+void visit_trapezium_fans(std::size_t lanes, Compact& cm, const std::uint32_t* slots, std::size_t vertices,
+                          std::size_t k, const Vec3f* reference, double* quality, int* outcome, double positive_margin)
+{
+  run_fan_kernel<false>(lanes, cm, slots, vertices, k, reference, quality, outcome, positive_margin);
+}
+
+// The qualities of the faces of a batch's stars at the current positions,
+// into `quality` by face number: lane l writes its faces j whose bit j is set
+// in faces_to_measure[l], each the value star_face_quality() gives.
+template <class Compact>
+void measure_fan_stars(std::size_t lanes, const Compact& cm, const std::uint32_t* slots, std::size_t vertices,
+                       std::size_t k, const Vec3f* reference, double* quality, int* faces_to_measure)
+{
+  run_fan_kernel<true>(lanes, cm, slots, vertices, k, reference, quality, faces_to_measure, 0.);
 }
 
 #endif // CGAL_SMI_FAN_BATCH_AVX2

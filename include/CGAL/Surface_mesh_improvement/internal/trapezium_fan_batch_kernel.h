@@ -17,19 +17,28 @@
 #endif
 
 // Visits the free vertices of `slots` (`vertices` of them, 1 to the set's
-// lanes, of valence `k`, pairwise apart as in one colour class) with TD and
+// lanes, of valence `any_k`, pairwise apart as in one colour class) with TD and
 // the strict quality check; `reference` and `quality` are the engine's
 // reference normals and quality cache by face number. A moved vertex has its
 // point and its star's qualities written; `outcome` receives a
 // Fan_visit_outcome for each of them. The lanes beyond `vertices` repeat the
 // first vertex and write nothing.
-template <class Compact>
+// With `Measure_only`, the same kernel measures the stars at the current
+// positions instead (the engine's first measure of its quality cache): it
+// writes quality[star[l][j]] for the faces j whose bit is set in outcome[l],
+// and nothing else; `quality` is not read.
+// `Fixed_k`, when not 0, is `any_k` known at compile time: every loop below
+// then unrolls, and the rows of the patch stay in registers (see
+// visit_trapezium_fans()).
+template <std::size_t Fixed_k, bool Measure_only, class Compact>
 __attribute__((target(CGAL_SMI_FAN_KERNEL_TARGET))) void
-CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t vertices, std::size_t k,
+CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t vertices, std::size_t any_k,
                          const Vec3f* reference, double* quality, int* outcome, double positive_margin)
 {
   using namespace CGAL_SMI_FAN_KERNEL_OPS;
-  constexpr std::size_t K_max = fan_batch_max_valence;
+  static_assert(Fixed_k <= fan_batch_max_valence, "a FAN star");
+  constexpr std::size_t K_max = Fixed_k != 0 ? Fixed_k : fan_batch_max_valence;
+  const std::size_t k = Fixed_k != 0 ? Fixed_k : any_k;
   // The patch of each lane, place by place (0: the vertex, 1 + i: ring entry i),
   // coordinate by coordinate, lane by lane: one register per place and coordinate.
   alignas(64) double P[K_max + 1][3][L];
@@ -46,25 +55,27 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
     star[l] = cm.star(slot).begin();
     rotations[l] = cm.star_places(slot).rotations;
   }
-  // Place by place, the lanes' values go into a register each, then into the
-  // arrays: written lane by lane, each vector read of the arrays waited for
-  // the stores that it could not take its value from (issue 6: `perf` put
-  // about a quarter of the batch on these first loads; a call took about 3 %
-  // less at 828,673 vertices with the registers).
+  // Place by place, each lane's point is read whole, in one vector load, and
+  // the lanes' rows are turned into a register per coordinate (see
+  // load_by_coordinate()): coordinate by coordinate, a load and an insert
+  // each, these reads were about half of the batch in `perf` (issue 6).
+  // Written lane by lane instead, each vector read of the arrays waited for
+  // the stores that it could not take its value from.
   {
-    Vec3 v[L];
-    for(std::size_t l = 0; l < L; ++l) v[l] = cm.point(self[l]);
-    store_by_coordinate(P[0], v);
+    const double* point_at[L];
+    for(std::size_t l = 0; l < L; ++l) point_at[l] = cm.coordinates(self[l]);
+    load_by_coordinate(P[0], point_at);
     for(std::size_t i = 0; i < k; ++i)
     {
-      for(std::size_t l = 0; l < L; ++l) v[l] = cm.point(ring[l][i]);
-      store_by_coordinate(P[i + 1], v);
+      for(std::size_t l = 0; l < L; ++l) point_at[l] = cm.coordinates(ring[l][i]);
+      load_by_coordinate(P[i + 1], point_at);
     }
     for(std::size_t j = 0; j < k; ++j)
     {
-      for(std::size_t l = 0; l < L; ++l) v[l] = Vec3(reference[star[l][j]]);
-      store_by_coordinate(N[j], v);
-      store(Q[j], entries_of_rows(quality, star, j));
+      const float* normal_at[L];
+      for(std::size_t l = 0; l < L; ++l) normal_at[l] = &reference[star[l][j]].x;
+      load_by_coordinate(N[j], normal_at);
+      if constexpr(!Measure_only) store(Q[j], entries_of_rows(quality, star, j));
     }
   }
 
@@ -73,67 +84,94 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
 
   // --- trapezium_position(), lane by lane ---
   const Vector p0x = load(P[0][0]), p0y = load(P[0][1]), p0z = load(P[0][2]);
-  Vector dx[K_max], dy[K_max], dz[K_max], best_cosine[K_max], best[K_max];
-  const Vector none = set1(double(k));
-  for(std::size_t i = 0; i < k; ++i)
+  // The candidate (the vertex itself when measuring), and the lanes that have one.
+  Vector cx = p0x, cy = p0y, cz = p0z;
+  Mask moves{};
+  if constexpr(!Measure_only)
   {
-    const Vector ex = sub(load(P[i + 1][0]), p0x), ey = sub(load(P[i + 1][1]), p0y), ez = sub(load(P[i + 1][2]), p0z);
-    const Vector l = square_root(dot3(ex, ey, ez, ex, ey, ez));
-    const Vector inverse = select(set1(std::nan("")), divide(one, l), greater(l, zero));
-    dx[i] = mul(ex, inverse);
-    dy[i] = mul(ey, inverse);
-    dz[i] = mul(ez, inverse);
-    best_cosine[i] = set1(2.);
-    best[i] = none;
-  }
-  for(std::size_t i = 0; i < k; ++i)
-  {
-    Vector widest = best_cosine[i], partner = best[i];
-    const Vector at_i = set1(double(i));
-    for(std::size_t j = i + 1; j < k; ++j)
+    Vector dx[K_max], dy[K_max], dz[K_max], best_cosine[K_max], best[K_max];
+    // The position of each ring entry's widest partner so far, chosen by the
+    // same selects as `best` (read at the partner's place afterwards, a gather
+    // per coordinate, it took longer: issue 6). Place 1 stands for no partner
+    // yet; a lane without one never uses it.
+    Vector partner_x[K_max], partner_y[K_max], partner_z[K_max];
+    const Vector none = set1(double(k));
+    const Vector p1x = load(P[1][0]), p1y = load(P[1][1]), p1z = load(P[1][2]);
+    for(std::size_t i = 0; i < k; ++i)
     {
-      const Vector cosine = dot3(dx[i], dy[i], dz[i], dx[j], dy[j], dz[j]);
-      const Mask for_i = less(cosine, widest), for_j = less(cosine, best_cosine[j]);
-      widest = select(widest, cosine, for_i);
-      partner = select(partner, set1(double(j)), for_i);
-      best_cosine[j] = select(best_cosine[j], cosine, for_j);
-      best[j] = select(best[j], at_i, for_j);
+      const Vector ex = sub(load(P[i + 1][0]), p0x), ey = sub(load(P[i + 1][1]), p0y), ez = sub(load(P[i + 1][2]), p0z);
+      const Vector l = square_root(dot3(ex, ey, ez, ex, ey, ez));
+      const Vector inverse = select(set1(std::nan("")), divide(one, l), greater(l, zero));
+      dx[i] = mul(ex, inverse);
+      dy[i] = mul(ey, inverse);
+      dz[i] = mul(ez, inverse);
+      best_cosine[i] = set1(2.);
+      best[i] = none;
+      partner_x[i] = p1x;
+      partner_y[i] = p1y;
+      partner_z[i] = p1z;
     }
-    best_cosine[i] = widest;
-    best[i] = partner;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      Vector widest = best_cosine[i], partner = best[i];
+      Vector wx = partner_x[i], wy = partner_y[i], wz = partner_z[i];
+      const Vector at_i = set1(double(i));
+      const Vector ix = load(P[i + 1][0]), iy = load(P[i + 1][1]), iz = load(P[i + 1][2]);
+      for(std::size_t j = i + 1; j < k; ++j)
+      {
+        const Vector cosine = dot3(dx[i], dy[i], dz[i], dx[j], dy[j], dz[j]);
+        const Mask for_i = less(cosine, widest), for_j = less(cosine, best_cosine[j]);
+        widest = select(widest, cosine, for_i);
+        partner = select(partner, set1(double(j)), for_i);
+        wx = select(wx, load(P[j + 1][0]), for_i);
+        wy = select(wy, load(P[j + 1][1]), for_i);
+        wz = select(wz, load(P[j + 1][2]), for_i);
+        best_cosine[j] = select(best_cosine[j], cosine, for_j);
+        best[j] = select(best[j], at_i, for_j);
+        partner_x[j] = select(partner_x[j], ix, for_j);
+        partner_y[j] = select(partner_y[j], iy, for_j);
+        partner_z[j] = select(partner_z[j], iz, for_j);
+      }
+      best_cosine[i] = widest;
+      best[i] = partner;
+      partner_x[i] = wx;
+      partner_y[i] = wy;
+      partner_z[i] = wz;
+    }
+    Vector sx = zero, sy = zero, sz = zero, count = zero;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const Mask has = not_equal(best[i], none);
+      const Vector ax = load(P[i + 1][0]), ay = load(P[i + 1][1]), az = load(P[i + 1][2]);
+      const Vector chx = sub(ax, partner_x[i]), chy = sub(ay, partner_y[i]), chz = sub(az, partner_z[i]);
+      const Vector chord_sq = dot3(chx, chy, chz, chx, chy, chz);
+      const Mask ok = both(has, greater(chord_sq, zero));
+      const Vector mx = mul(add(ax, partner_x[i]), half), my = mul(add(ay, partner_y[i]), half),
+                   mz = mul(add(az, partner_z[i]), half);
+      const Vector t = divide(dot3(sub(mx, p0x), sub(my, p0y), sub(mz, p0z), chx, chy, chz), chord_sq);
+      sx = select(sx, add(sx, add(p0x, mul(chx, t))), ok);
+      sy = select(sy, add(sy, add(p0y, mul(chy, t))), ok);
+      sz = select(sz, add(sz, add(p0z, mul(chz, t))), ok);
+      count = select(count, add(count, one), ok);
+    }
+    const Vector inverse_count = divide(one, count);
+    cx = mul(sx, inverse_count);
+    cy = mul(sy, inverse_count);
+    cz = mul(sz, inverse_count);
+    // A candidate: one at least, finite, and not where the vertex is.
+    const Mask same = both(both(equal(cx, p0x), equal(cy, p0y)), equal(cz, p0z));
+    moves = but_not(both(greater(count, zero), both(finite(cx), both(finite(cy), finite(cz)))), same);
   }
-  Vector sx = zero, sy = zero, sz = zero, count = zero;
-  for(std::size_t i = 0; i < k; ++i)
-  {
-    const Mask has = not_equal(best[i], none);
-    // The partner's place, 1 + j (place 1 where there is none, never used).
-    const Vector place = select(one, add(best[i], one), has);
-    const Vector bx = at_places(&P[0][0][0], place), by = at_places(&P[0][1][0], place),
-                 bz = at_places(&P[0][2][0], place);
-    const Vector ax = load(P[i + 1][0]), ay = load(P[i + 1][1]), az = load(P[i + 1][2]);
-    const Vector chx = sub(ax, bx), chy = sub(ay, by), chz = sub(az, bz);
-    const Vector chord_sq = dot3(chx, chy, chz, chx, chy, chz);
-    const Mask ok = both(has, greater(chord_sq, zero));
-    const Vector mx = mul(add(ax, bx), half), my = mul(add(ay, by), half), mz = mul(add(az, bz), half);
-    const Vector t = divide(dot3(sub(mx, p0x), sub(my, p0y), sub(mz, p0z), chx, chy, chz), chord_sq);
-    sx = select(sx, add(sx, add(p0x, mul(chx, t))), ok);
-    sy = select(sy, add(sy, add(p0y, mul(chy, t))), ok);
-    sz = select(sz, add(sz, add(p0z, mul(chz, t))), ok);
-    count = select(count, add(count, one), ok);
-  }
-  const Vector inverse_count = divide(one, count);
-  const Vector cx = mul(sx, inverse_count), cy = mul(sy, inverse_count), cz = mul(sz, inverse_count);
-  // A candidate: one at least, finite, and not where the vertex is.
-  const Mask same = both(both(equal(cx, p0x), equal(cy, p0y)), equal(cz, p0z));
-  const Mask moves = but_not(both(greater(count, zero), both(finite(cx), both(finite(cy), finite(cz)))), same);
 
   // --- the strict quality check ---
   Vector least = infinity;
-  for(std::size_t j = 0; j < k; ++j) least = minimum(load(Q[j]), least); // q < least ? q : least
+  if constexpr(!Measure_only)
+    for(std::size_t j = 0; j < k; ++j) least = minimum(load(Q[j]), least); // q < least ? q : least
   const Mask checked = greater(least, zero); // else the one-by-one visit (untangling)
   const double K4 = 4. * std::sqrt(3.);
   const Vector k4 = set1(K4), margin = set1(positive_margin);
   Mask passes = both(moves, checked);
+  const Rotations lane_rotations = load_rotations(rotations);
   alignas(64) double after[K_max][L];
   for(std::size_t j = 0; j < k; ++j)
   {
@@ -141,8 +179,7 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
     const Vector v1x = load(P[p[0]][0]), v1y = load(P[p[0]][1]), v1z = load(P[p[0]][2]);
     const Vector v2x = load(P[p[1]][0]), v2y = load(P[p[1]][1]), v2z = load(P[p[1]][2]);
     // Where the vertex stands among the face's corners (see Star_places).
-    const Vector at = rotation_of_face(rotations, j);
-    const Mask m0 = equal(at, zero), m1 = equal(at, one);
+    const Mask m0 = rotation_is(lane_rotations, j, 0), m1 = rotation_is(lane_rotations, j, 1);
     // Corners a, b, c: at 0 (vertex, p0, p1), at 1 (p1, vertex, p0), at 2 (p0, p1, vertex).
     const Vector ax = select(select(v1x, v2x, m1), cx, m0), ay = select(select(v1y, v2y, m1), cy, m0),
                  az = select(select(v1z, v2z, m1), cz, m0);
@@ -162,6 +199,7 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
     const Vector ratio = divide(mul(k4, area), sum_sq);
     const Vector q = select(zero, ratio, both(greater(sum_sq, zero), finite(ratio)));
     store(after[j], q);
+    if constexpr(Measure_only) continue;
     // A positive face stays above its own quality or the margin, whichever is less,
     // and every face rises above the star's old minimum.
     const Vector old_q = load(Q[j]);
@@ -169,25 +207,34 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
     const Mask falls = but_not(greater(old_q, zero), greater(q, bar));
     passes = but_not(passes, either(falls, not_greater(q, least)));
   }
-  alignas(64) double candidate[3][L];
-  store(candidate[0], cx);
-  store(candidate[1], cy);
-  store(candidate[2], cz);
-  const unsigned moves_bits = bits(moves), checked_bits = bits(checked), passes_bits = bits(passes);
-  for(std::size_t l = 0; l < vertices; ++l)
+  if constexpr(Measure_only)
   {
-    const unsigned bit = 1u << l;
-    if(!(moves_bits & bit))
-      outcome[l] = FAN_VISIT_NO_CANDIDATE;
-    else if(!(checked_bits & bit))
-      outcome[l] = FAN_VISIT_ONE_BY_ONE;
-    else if(!(passes_bits & bit))
-      outcome[l] = FAN_VISIT_REFUSED;
-    else
+    for(std::size_t l = 0; l < vertices; ++l)
+      for(std::size_t j = 0; j < k; ++j)
+        if((unsigned(outcome[l]) >> j) & 1u) quality[star[l][j]] = after[j][l];
+  }
+  else // (a branch of its own: it sets points, which a measure of a const mesh cannot)
+  {
+    alignas(64) double candidate[3][L];
+    store(candidate[0], cx);
+    store(candidate[1], cy);
+    store(candidate[2], cz);
+    const unsigned moves_bits = bits(moves), checked_bits = bits(checked), passes_bits = bits(passes);
+    for(std::size_t l = 0; l < vertices; ++l)
     {
-      outcome[l] = FAN_VISIT_MOVED;
-      cm.set_point(self[l], Vec3(candidate[0][l], candidate[1][l], candidate[2][l]));
-      for(std::size_t j = 0; j < k; ++j) quality[star[l][j]] = after[j][l];
+      const unsigned bit = 1u << l;
+      if(!(moves_bits & bit))
+        outcome[l] = FAN_VISIT_NO_CANDIDATE;
+      else if(!(checked_bits & bit))
+        outcome[l] = FAN_VISIT_ONE_BY_ONE;
+      else if(!(passes_bits & bit))
+        outcome[l] = FAN_VISIT_REFUSED;
+      else
+      {
+        outcome[l] = FAN_VISIT_MOVED;
+        cm.set_point(self[l], Vec3(candidate[0][l], candidate[1][l], candidate[2][l]));
+        for(std::size_t j = 0; j < k; ++j) quality[star[l][j]] = after[j][l];
+      }
     }
   }
 }
