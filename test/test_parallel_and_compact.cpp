@@ -795,12 +795,24 @@ TEST(CompactEngine, ParallelSetUpGivesTheSequentialRecords)
         folded, one, get(CGAL::face_index, folded), false);
       const auto b = SMI::internal::compute_reference_normals_of_copy<SMI::internal::Vec3f>(
         folded, one, get(CGAL::face_index, folded), true);
+      // Face by face, without the batches of triangles (see measure_triangle_frames()),
+      // and in batches of four (AVX2) where the default is eight.
+      const auto c = SMI::internal::compute_reference_normals_of_copy<SMI::internal::Vec3f>(
+        folded, one, get(CGAL::face_index, folded), false, 0);
+      const auto d = SMI::internal::compute_reference_normals_of_copy<SMI::internal::Vec3f>(
+        folded, one, get(CGAL::face_index, folded), false, SMI::internal::fan_batches_available() ? 4 : 0);
       ASSERT_EQ(a.normal_of_face.size(), b.normal_of_face.size()) << name;
+      ASSERT_EQ(a.normal_of_face.size(), c.normal_of_face.size()) << name;
+      ASSERT_EQ(a.normal_of_face.size(), d.normal_of_face.size()) << name;
       std::size_t unsound = 0; // faces that do not keep their own normal
       for(std::size_t f = 0; f < a.normal_of_face.size(); ++f)
       {
         ASSERT_TRUE(a.normal_of_face[f].x == b.normal_of_face[f].x && a.normal_of_face[f].y == b.normal_of_face[f].y &&
                     a.normal_of_face[f].z == b.normal_of_face[f].z) << name << " face " << f;
+        ASSERT_TRUE(a.normal_of_face[f].x == c.normal_of_face[f].x && a.normal_of_face[f].y == c.normal_of_face[f].y &&
+                    a.normal_of_face[f].z == c.normal_of_face[f].z) << name << " face " << f << ", face by face";
+        ASSERT_TRUE(c.normal_of_face[f].x == d.normal_of_face[f].x && c.normal_of_face[f].y == d.normal_of_face[f].y &&
+                    c.normal_of_face[f].z == d.normal_of_face[f].z) << name << " face " << f << ", four at once";
         const SMI::internal::Vec3f own(SMI::internal::normalized(one.vector_area_of(std::uint32_t(f))));
         unsound += own.x != a.normal_of_face[f].x || own.y != a.normal_of_face[f].y || own.z != a.normal_of_face[f].z;
       }

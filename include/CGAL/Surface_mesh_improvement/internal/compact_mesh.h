@@ -771,6 +771,8 @@ public:
     }
     return {corner_.data() + corner_start_[f], corner_.data() + corner_start_[f + 1]};
   }
+  // Whether every face is a triangle, its corners read (not released).
+  bool all_triangles() const { return uniform_degree_ == 3 && !face_corners_released_; }
   // A hint to the processor that corners_of(f) will be read soon.
   void prefetch_corners_of(std::uint32_t f) const
   {

@@ -403,13 +403,22 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // crease check reads, beyond_ring) need nothing of each other: the tiles
   // grow on one thread while the reference normals take the others (issue 6:
   // the growth is sequential).
+  // The lanes of a batch (see Engine_settings::fan_batch_lanes): for the
+  // reference normals, the first measure of the qualities and the TD visits.
+  const std::size_t widest_batch = widest_fan_batch();
+  const std::size_t lanes =
+    settings.fan_batch_lanes == 0 || settings.fan_batch_lanes > widest_batch ? widest_batch : settings.fan_batch_lanes;
+  const std::size_t normal_lanes = settings.batch_fan_visits ? lanes : 0;
   Visit_tiles tiles;
   const auto grow_tiles = [&]() { tiles = grow_visit_tiles(cm, beyond_ring); };
   if(settings.use_safety_constraints)
   {
     run_both(
       settings.parallel,
-      [&]() { reference = compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, settings.parallel).normal_of_face; },
+      [&]() {
+        reference =
+          compute_reference_normals_of_copy<Vec3f>(pmesh, cm, fim, settings.parallel, normal_lanes).normal_of_face;
+      },
       grow_tiles);
     cm.set_reference_normals(&reference);
   }
@@ -470,14 +479,10 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   Large_array<double> quality(settings.use_safety_constraints ? reference.size() : 0);
   if(!cm.face_corners_released())
     for_each_index(quality.size(), settings.parallel, [&](std::size_t f) { quality[f] = std::nan(""); });
-  // The lanes of a batch (see Engine_settings::fan_batch_lanes). With the
-  // star faces numbered, the stars that are closed fans of triangles are
-  // measured in batches too, whatever the rule (see measure_fan_stars();
-  // issue 6: the first measure took about 50 ms of a 1-thread call at
-  // 828,673 vertices one star at a time).
-  const std::size_t widest_batch = widest_fan_batch();
-  const std::size_t lanes =
-    settings.fan_batch_lanes == 0 || settings.fan_batch_lanes > widest_batch ? widest_batch : settings.fan_batch_lanes;
+  // With the star faces numbered, the stars that are closed fans of
+  // triangles are measured in batches too, whatever the rule (see
+  // measure_fan_stars(); issue 6: the first measure took about 50 ms of a
+  // 1-thread call at 828,673 vertices one star at a time).
   const bool measure_in_batches = settings.batch_fan_visits && (lanes == 4 || lanes == 8) && !numbered_before.empty();
   if(settings.use_safety_constraints)
     for_each_index((n_free + quality_block - 1) / quality_block, settings.parallel, 1, [&](std::size_t block) {
@@ -863,7 +868,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // no step control, bound, crease or observer. Each visit of a batch does
   // what decide() would; a vertex whose star holds a non-positive face goes
   // back to decide(), which may untangle it.
-  // The lanes of a batch: see the first measure above.
+  // (The lanes of a batch: see the reference normals above.)
   bool batches = false;
   if constexpr(std::is_same<PositionRule, Trapezium_rule>::value && std::is_same<Observer, No_move_observer>::value)
     batches = settings.batch_fan_visits && (lanes == 4 || lanes == 8) && rule.centroid_blend == 0 &&

@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh_improvement/internal/compact_mesh.h>
 #include <CGAL/Surface_mesh_improvement/internal/index_loop.h>
 #include <CGAL/Surface_mesh_improvement/internal/large_array.h>
+#include <CGAL/Surface_mesh_improvement/internal/trapezium_fan_batch.h>
 #include <CGAL/Surface_mesh_improvement/internal/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -54,9 +55,12 @@ using Reference_normals = Reference_normals_of<Vec3>;
 //    never turn over), and a folded or degenerate input face takes the
 //    area-weighted normal of the sound faces sharing a vertex with it, so that it
 //    reads as negative and can be untangled.
+// With `lanes` 4 or 8 (see widest_fan_batch()), the first loop takes the
+// triangles of a triangle mesh that many at once: the same normals to the bit.
 template <class PolygonMesh, class Compact, class FaceIndexMap>
 Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const PolygonMesh& pmesh, const Compact& cm,
-                                                                       FaceIndexMap fim, bool parallel)
+                                                                       FaceIndexMap fim, bool parallel,
+                                                                       std::size_t lanes)
 {
   using Normal = Vec3f;
   // Everything but the face adjacency is read from the flat arrays of `cm`.
@@ -84,9 +88,30 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
   Large_array<char> sound(face_count); // unwritten: the same loop writes every entry
   constexpr std::size_t block = 4096;
   Large_array<Vec3> block_area((face_count + block - 1) / block);
+  // (Batches of triangles: issue 6, the loop took about 40 ms of a 1-thread
+  // call at 828,673 vertices face by face.)
+  const bool batches = (lanes == 4 || lanes == 8) && cm.all_triangles();
   for_each_index(block_area.size(), parallel, 1, [&](std::size_t b) {
     Vec3 sum;
-    for(std::size_t i = b * block; i < (std::min)(face_count, (b + 1) * block); ++i)
+    const std::size_t end = (std::min)(face_count, (b + 1) * block);
+    std::size_t i = b * block;
+#ifdef CGAL_SMI_FAN_BATCH_AVX2
+    for(; batches && i + lanes <= end; i += lanes)
+    {
+      alignas(64) double area[3 * fan_batch_max_lanes], frame[3 * fan_batch_max_lanes];
+      const unsigned sound_bits =
+        measure_triangle_frames(lanes, cm, std::uint32_t(i), area, frame, sound_face_min_quality);
+      for(std::size_t l = 0; l < lanes; ++l)
+      {
+        unit[i + l] = stored(Vec3(frame[l], frame[lanes + l], frame[2 * lanes + l]));
+        sum += Vec3(area[l], area[lanes + l], area[2 * lanes + l]);
+        sound[i + l] = char((sound_bits >> l) & 1u);
+      }
+    }
+#else
+    (void)batches;
+#endif
+    for(; i < end; ++i)
     {
       const Vec3 area = cm.vector_area_of(std::uint32_t(i));
       unit[i] = stored(normalized(area));
@@ -168,11 +193,13 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
 }
 
 // The reference normals (see above), computed from the working positions of `cm`.
+// `lanes`: see compute_single_precision_reference_normals() (0: face by face).
 template <class Normal = Vec3, class PolygonMesh, class Compact, class FaceIndexMap>
 Reference_normals_of<Normal> compute_reference_normals_of_copy(const PolygonMesh& pmesh, const Compact& cm,
-                                                               FaceIndexMap fim, bool parallel = false)
+                                                               FaceIndexMap fim, bool parallel = false,
+                                                               std::size_t lanes = widest_fan_batch())
 {
-  Reference_normals_of<Vec3f> single = compute_single_precision_reference_normals(pmesh, cm, fim, parallel);
+  Reference_normals_of<Vec3f> single = compute_single_precision_reference_normals(pmesh, cm, fim, parallel, lanes);
   if constexpr(std::is_same<Normal, Vec3f>::value)
     return single;
   else

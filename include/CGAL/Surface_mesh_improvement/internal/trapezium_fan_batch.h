@@ -196,6 +196,10 @@ CGAL_SMI_LANE_OPERATION Mask finite(Vector a)
   const Vector abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFFLL));
   return less(_mm256_and_pd(a, abs_mask), set1(HUGE_VAL));
 }
+// Rounded to single precision and back (as Vec3f(Vec3) then Vec3 do).
+CGAL_SMI_LANE_OPERATION Vector as_float(Vector a) { return _mm256_cvtps_pd(_mm256_cvtpd_ps(a)); }
+// a >= b
+CGAL_SMI_LANE_OPERATION Mask at_least(Vector a, Vector b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
 // Bit l set where lane l holds.
 CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(_mm256_movemask_pd(m)); }
 #undef CGAL_SMI_LANE_OPERATION
@@ -277,6 +281,8 @@ CGAL_SMI_LANE_OPERATION Mask both(Mask a, Mask b) { return Mask(a & b); }
 CGAL_SMI_LANE_OPERATION Mask either(Mask a, Mask b) { return Mask(a | b); }
 CGAL_SMI_LANE_OPERATION Mask but_not(Mask a, Mask b) { return Mask(a & ~b); }
 CGAL_SMI_LANE_OPERATION Mask finite(Vector a) { return less(_mm512_abs_pd(a), set1(HUGE_VAL)); }
+CGAL_SMI_LANE_OPERATION Vector as_float(Vector a) { return _mm512_cvtps_pd(_mm512_cvtpd_ps(a)); }
+CGAL_SMI_LANE_OPERATION Mask at_least(Vector a, Vector b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
 CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(m); }
 #undef CGAL_SMI_AS_IS
 #undef CGAL_SMI_LANE_OPERATION
@@ -285,19 +291,23 @@ CGAL_SMI_LANE_OPERATION unsigned bits(Mask m) { return unsigned(m); }
 } // namespace fan_batch
 
 #define CGAL_SMI_FAN_KERNEL_NAME visit_trapezium_fans_avx2
+#define CGAL_SMI_FACE_KERNEL_NAME measure_triangle_frames_avx2
 #define CGAL_SMI_FAN_KERNEL_TARGET "avx2"
 #define CGAL_SMI_FAN_KERNEL_OPS fan_batch::avx2
 #include <CGAL/Surface_mesh_improvement/internal/trapezium_fan_batch_kernel.h>
 #undef CGAL_SMI_FAN_KERNEL_NAME
+#undef CGAL_SMI_FACE_KERNEL_NAME
 #undef CGAL_SMI_FAN_KERNEL_TARGET
 #undef CGAL_SMI_FAN_KERNEL_OPS
 
 #ifdef CGAL_SMI_FAN_BATCH_AVX512
 #define CGAL_SMI_FAN_KERNEL_NAME visit_trapezium_fans_avx512
+#define CGAL_SMI_FACE_KERNEL_NAME measure_triangle_frames_avx512
 #define CGAL_SMI_FAN_KERNEL_TARGET "avx512f,avx512vl,avx2"
 #define CGAL_SMI_FAN_KERNEL_OPS fan_batch::avx512
 #include <CGAL/Surface_mesh_improvement/internal/trapezium_fan_batch_kernel.h>
 #undef CGAL_SMI_FAN_KERNEL_NAME
+#undef CGAL_SMI_FACE_KERNEL_NAME
 #undef CGAL_SMI_FAN_KERNEL_TARGET
 #undef CGAL_SMI_FAN_KERNEL_OPS
 #endif
@@ -346,6 +356,21 @@ void measure_fan_stars(std::size_t lanes, const Compact& cm, const std::uint32_t
                        std::size_t k, const Vec3f* reference, double* quality, int* faces_to_measure)
 {
   run_fan_kernel<true>(lanes, cm, slots, vertices, k, reference, quality, faces_to_measure, 0.);
+}
+
+// The first loop of the reference normals for `lanes` triangles from
+// `first_face` (see the kernel): `area` and `frame` hold 3 `lanes` doubles
+// each, 64-byte aligned, coordinate by coordinate.
+template <class Compact>
+unsigned measure_triangle_frames(std::size_t lanes, const Compact& cm, std::uint32_t first_face, double* area,
+                                 double* frame, double min_quality)
+{
+#ifdef CGAL_SMI_FAN_BATCH_AVX512
+  if(lanes == 8) return measure_triangle_frames_avx512(cm, first_face, area, frame, min_quality);
+#endif
+  CGAL_precondition(lanes == 4);
+  (void)lanes;
+  return measure_triangle_frames_avx2(cm, first_face, area, frame, min_quality);
 }
 
 #endif // CGAL_SMI_FAN_BATCH_AVX2

@@ -4,7 +4,8 @@
 // The body of a batched TD visit (see trapezium_fan_batch.h), written once
 // against the lane operations of one instruction set and compiled for each:
 // trapezium_fan_batch.h includes this file once per set, with
-//   CGAL_SMI_FAN_KERNEL_NAME    the function's name,
+//   CGAL_SMI_FAN_KERNEL_NAME    the name of the visit's function,
+//   CGAL_SMI_FACE_KERNEL_NAME   that of the reference frames' (at the end),
 //   CGAL_SMI_FAN_KERNEL_TARGET  its target attribute (the instruction set),
 //   CGAL_SMI_FAN_KERNEL_OPS     the namespace of its lane operations.
 // (No include guard, on purpose. A template cannot take its target attribute
@@ -12,7 +13,8 @@
 // one instruction set into one compiled for none: hence one definition per
 // set, from one text.)
 
-#if !defined(CGAL_SMI_FAN_KERNEL_NAME) || !defined(CGAL_SMI_FAN_KERNEL_TARGET) || !defined(CGAL_SMI_FAN_KERNEL_OPS)
+#if !defined(CGAL_SMI_FAN_KERNEL_NAME) || !defined(CGAL_SMI_FACE_KERNEL_NAME) || \
+  !defined(CGAL_SMI_FAN_KERNEL_TARGET) || !defined(CGAL_SMI_FAN_KERNEL_OPS)
 #error "trapezium_fan_batch_kernel.h is included by trapezium_fan_batch.h only"
 #endif
 
@@ -237,4 +239,65 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
       }
     }
   }
+}
+
+// The first loop of the reference normals (see reference_normals.h) for the
+// triangles `first_face` .. `first_face` + L - 1 of `cm` (all_triangles()),
+// lane by lane, each as vector_area_of(), normalized(), the rounding to
+// single precision and signed_quality_of() along it give it, to the bit:
+// `area` and `frame` (64-byte aligned, 3 L doubles, coordinate by
+// coordinate, lane by lane) receive the vector areas and the unit normals as
+// rounded; the result has bit l set where face l is sound along its own
+// normal (a normal, and a quality of `min_quality` at least).
+template <class Compact>
+__attribute__((target(CGAL_SMI_FAN_KERNEL_TARGET))) unsigned
+CGAL_SMI_FACE_KERNEL_NAME(const Compact& cm, std::uint32_t first_face, double* area, double* frame, double min_quality)
+{
+  using namespace CGAL_SMI_FAN_KERNEL_OPS;
+  alignas(64) double C[3][3][L]; // corner, coordinate, lane
+  for(std::size_t corner = 0; corner < 3; ++corner)
+  {
+    const double* point_at[L];
+    for(std::size_t l = 0; l < L; ++l)
+      point_at[l] = cm.coordinates(cm.corners_of(first_face + std::uint32_t(l))[corner]);
+    load_by_coordinate(C[corner], point_at);
+  }
+  const Vector ax = load(C[0][0]), ay = load(C[0][1]), az = load(C[0][2]);
+  const Vector bx = load(C[1][0]), by = load(C[1][1]), bz = load(C[1][2]);
+  const Vector qx = load(C[2][0]), qy = load(C[2][1]), qz = load(C[2][2]);
+  const Vector zero = set1(0.), one = set1(1.0), half = set1(0.5);
+  // vector_area_of(): from the zero vector, cross(a, b), then cross(b, c), then cross(c, a).
+  // (A lambda would not take the target of this function.)
+  const Vector sx = add(add(add(zero, sub(mul(ay, bz), mul(az, by))), sub(mul(by, qz), mul(bz, qy))),
+                        sub(mul(qy, az), mul(qz, ay)));
+  const Vector sy = add(add(add(zero, sub(mul(az, bx), mul(ax, bz))), sub(mul(bz, qx), mul(bx, qz))),
+                        sub(mul(qz, ax), mul(qx, az)));
+  const Vector sz = add(add(add(zero, sub(mul(ax, by), mul(ay, bx))), sub(mul(bx, qy), mul(by, qx))),
+                        sub(mul(qx, ay), mul(qy, ax)));
+  store(area + 0 * L, sx);
+  store(area + 1 * L, sy);
+  store(area + 2 * L, sz);
+  // normalized(), then single precision.
+  const Vector l = square_root(dot3(sx, sy, sz, sx, sy, sz));
+  const Mask has_length = both(greater(l, zero), finite(l));
+  const Vector inverse = divide(one, l);
+  const Vector nx = as_float(select(zero, mul(sx, inverse), has_length)),
+               ny = as_float(select(zero, mul(sy, inverse), has_length)),
+               nz = as_float(select(zero, mul(sz, inverse), has_length));
+  store(frame + 0 * L, nx);
+  store(frame + 1 * L, ny);
+  store(frame + 2 * L, nz);
+  // triangle_signed_quality(a, b, c, n), as in the visit above.
+  const Vector ux = sub(bx, ax), uy = sub(by, ay), uz = sub(bz, az);
+  const Vector cbx = sub(qx, bx), cby = sub(qy, by), cbz = sub(qz, bz);
+  const Vector acx = sub(ax, qx), acy = sub(ay, qy), acz = sub(az, qz);
+  const Vector sum_sq =
+    add(add(dot3(ux, uy, uz, ux, uy, uz), dot3(cbx, cby, cbz, cbx, cby, cbz)), dot3(acx, acy, acz, acx, acy, acz));
+  const Vector wx = sub(qx, ax), wy = sub(qy, ay), wz = sub(qz, az);
+  const Vector mx = sub(mul(uy, wz), mul(uz, wy)), my = sub(mul(uz, wx), mul(ux, wz)), mz = sub(mul(ux, wy), mul(uy, wx));
+  const Vector signed_area = mul(half, dot3(mx, my, mz, nx, ny, nz));
+  const Vector ratio = divide(mul(set1(4. * std::sqrt(3.)), signed_area), sum_sq);
+  const Vector q = select(zero, ratio, both(greater(sum_sq, zero), finite(ratio)));
+  const Mask has_normal = either(either(not_equal(nx, zero), not_equal(ny, zero)), not_equal(nz, zero));
+  return bits(both(has_normal, at_least(q, set1(min_quality))));
 }
