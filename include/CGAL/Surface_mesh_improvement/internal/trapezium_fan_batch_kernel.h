@@ -31,7 +31,7 @@
 // and nothing else; `quality` is not read.
 // `Fixed_k`, when not 0, is `any_k` known at compile time: every loop below
 // then unrolls, and the rows of the patch stay in registers (see
-// visit_trapezium_fans()).
+// run_fan_kernel()).
 template <std::size_t Fixed_k, bool Measure_only, class Compact>
 __attribute__((target(CGAL_SMI_FAN_KERNEL_TARGET))) void
 CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t vertices, std::size_t any_k,
