@@ -18,6 +18,25 @@
 #error "trapezium_fan_batch_kernel.h is included by trapezium_fan_batch.h only"
 #endif
 
+// triangle_signed_quality(a, b, c, n), lane by lane, in its order of operations.
+namespace CGAL_SMI_FAN_KERNEL_OPS {
+__attribute__((target(CGAL_SMI_FAN_KERNEL_TARGET), always_inline)) inline Vector
+triangle_quality(Vector ax, Vector ay, Vector az, Vector bx, Vector by, Vector bz, Vector qx, Vector qy, Vector qz,
+                 Vector nx, Vector ny, Vector nz)
+{
+  const Vector ux = sub(bx, ax), uy = sub(by, ay), uz = sub(bz, az);
+  const Vector cbx = sub(qx, bx), cby = sub(qy, by), cbz = sub(qz, bz);
+  const Vector acx = sub(ax, qx), acy = sub(ay, qy), acz = sub(az, qz);
+  const Vector sum_sq =
+    add(add(dot3(ux, uy, uz, ux, uy, uz), dot3(cbx, cby, cbz, cbx, cby, cbz)), dot3(acx, acy, acz, acx, acy, acz));
+  const Vector wx = sub(qx, ax), wy = sub(qy, ay), wz = sub(qz, az);
+  const Vector mx = sub(mul(uy, wz), mul(uz, wy)), my = sub(mul(uz, wx), mul(ux, wz)), mz = sub(mul(ux, wy), mul(uy, wx));
+  const Vector area = mul(set1(0.5), dot3(mx, my, mz, nx, ny, nz));
+  const Vector ratio = divide(mul(set1(4. * std::sqrt(3.)), area), sum_sq);
+  return select(set1(0.), ratio, both(greater(sum_sq, set1(0.)), finite(ratio)));
+}
+} // namespace CGAL_SMI_FAN_KERNEL_OPS
+
 // Visits the free vertices of `slots` (`vertices` of them, 1 to the set's
 // lanes, of valence `any_k`, pairwise apart as in one colour class) with TD and
 // the strict quality check; `reference` and `quality` are the engine's
@@ -170,8 +189,7 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
   if constexpr(!Measure_only)
     for(std::size_t j = 0; j < k; ++j) least = minimum(load(Q[j]), least); // q < least ? q : least
   const Mask checked = greater(least, zero); // else the one-by-one visit (untangling)
-  const double K4 = 4. * std::sqrt(3.);
-  const Vector k4 = set1(K4), margin = set1(positive_margin);
+  const Vector margin = set1(positive_margin);
   Mask passes = both(moves, checked);
   const Rotations lane_rotations = load_rotations(rotations);
   alignas(64) double after[K_max][L];
@@ -189,17 +207,8 @@ CGAL_SMI_FAN_KERNEL_NAME(Compact& cm, const std::uint32_t* slots, std::size_t ve
                  bz = select(select(v2z, cz, m1), v1z, m0);
     const Vector qx = select(select(cx, v1x, m1), v2x, m0), qy = select(select(cy, v1y, m1), v2y, m0),
                  qz = select(select(cz, v1z, m1), v2z, m0);
-    // triangle_signed_quality(a, b, c, n)
-    const Vector ux = sub(bx, ax), uy = sub(by, ay), uz = sub(bz, az);
-    const Vector cbx = sub(qx, bx), cby = sub(qy, by), cbz = sub(qz, bz);
-    const Vector acx = sub(ax, qx), acy = sub(ay, qy), acz = sub(az, qz);
-    const Vector sum_sq =
-      add(add(dot3(ux, uy, uz, ux, uy, uz), dot3(cbx, cby, cbz, cbx, cby, cbz)), dot3(acx, acy, acz, acx, acy, acz));
-    const Vector wx = sub(qx, ax), wy = sub(qy, ay), wz = sub(qz, az);
-    const Vector nx = sub(mul(uy, wz), mul(uz, wy)), ny = sub(mul(uz, wx), mul(ux, wz)), nz = sub(mul(ux, wy), mul(uy, wx));
-    const Vector area = mul(half, dot3(nx, ny, nz, load(N[j][0]), load(N[j][1]), load(N[j][2])));
-    const Vector ratio = divide(mul(k4, area), sum_sq);
-    const Vector q = select(zero, ratio, both(greater(sum_sq, zero), finite(ratio)));
+    const Vector q =
+      triangle_quality(ax, ay, az, bx, by, bz, qx, qy, qz, load(N[j][0]), load(N[j][1]), load(N[j][2]));
     store(after[j], q);
     if constexpr(Measure_only) continue;
     // A positive face stays above its own quality or the margin, whichever is less,
@@ -265,7 +274,7 @@ CGAL_SMI_FACE_KERNEL_NAME(const Compact& cm, std::uint32_t first_face, double* a
   const Vector ax = load(C[0][0]), ay = load(C[0][1]), az = load(C[0][2]);
   const Vector bx = load(C[1][0]), by = load(C[1][1]), bz = load(C[1][2]);
   const Vector qx = load(C[2][0]), qy = load(C[2][1]), qz = load(C[2][2]);
-  const Vector zero = set1(0.), one = set1(1.0), half = set1(0.5);
+  const Vector zero = set1(0.), one = set1(1.0);
   // vector_area_of(): from the zero vector, cross(a, b), then cross(b, c), then cross(c, a).
   // (A lambda would not take the target of this function.)
   const Vector sx = add(add(add(zero, sub(mul(ay, bz), mul(az, by))), sub(mul(by, qz), mul(bz, qy))),
@@ -287,17 +296,7 @@ CGAL_SMI_FACE_KERNEL_NAME(const Compact& cm, std::uint32_t first_face, double* a
   store(frame + 0 * L, nx);
   store(frame + 1 * L, ny);
   store(frame + 2 * L, nz);
-  // triangle_signed_quality(a, b, c, n), as in the visit above.
-  const Vector ux = sub(bx, ax), uy = sub(by, ay), uz = sub(bz, az);
-  const Vector cbx = sub(qx, bx), cby = sub(qy, by), cbz = sub(qz, bz);
-  const Vector acx = sub(ax, qx), acy = sub(ay, qy), acz = sub(az, qz);
-  const Vector sum_sq =
-    add(add(dot3(ux, uy, uz, ux, uy, uz), dot3(cbx, cby, cbz, cbx, cby, cbz)), dot3(acx, acy, acz, acx, acy, acz));
-  const Vector wx = sub(qx, ax), wy = sub(qy, ay), wz = sub(qz, az);
-  const Vector mx = sub(mul(uy, wz), mul(uz, wy)), my = sub(mul(uz, wx), mul(ux, wz)), mz = sub(mul(ux, wy), mul(uy, wx));
-  const Vector signed_area = mul(half, dot3(mx, my, mz, nx, ny, nz));
-  const Vector ratio = divide(mul(set1(4. * std::sqrt(3.)), signed_area), sum_sq);
-  const Vector q = select(zero, ratio, both(greater(sum_sq, zero), finite(ratio)));
+  const Vector q = triangle_quality(ax, ay, az, bx, by, bz, qx, qy, qz, nx, ny, nz);
   const Mask has_normal = either(either(not_equal(nx, zero), not_equal(ny, zero)), not_equal(nz, zero));
   return bits(both(has_normal, at_least(q, set1(min_quality))));
 }
