@@ -484,21 +484,23 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   // measure_fan_stars(); issue 6: the first measure took about 50 ms of a
   // 1-thread call at 828,673 vertices one star at a time).
   const bool measure_in_batches = settings.batch_fan_visits && (lanes == 4 || lanes == 8) && !numbered_before.empty();
+  // The stars waiting for a batch, by valence (of one block of the first
+  // measure, or of one class sweep of a pass).
+  struct Waiting_fans
+  {
+    std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_max_lanes];
+    std::uint8_t count[fan_batch_max_valence + 1] = {};
+  };
   if(settings.use_safety_constraints)
     for_each_index((n_free + quality_block - 1) / quality_block, settings.parallel, 1, [&](std::size_t block) {
       // With the faces renumbered: how many faces the rows before this one list first.
       std::uint32_t listed_before = numbered_before.empty() ? 0 : numbered_before[block];
-      // The stars waiting for a batch, by valence, and the faces each lists first (bit j for face j).
-      struct
-      {
-        std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_max_lanes];
-        int faces[fan_batch_max_valence + 1][fan_batch_max_lanes];
-        std::uint8_t count[fan_batch_max_valence + 1] = {};
-      } waiting;
+      Waiting_fans waiting;
+      int faces_first[fan_batch_max_valence + 1][fan_batch_max_lanes]; // of each waiting star: bit j for face j
       const auto measure_batch = [&](std::size_t k) {
 #ifdef CGAL_SMI_FAN_BATCH_AVX2
         measure_fan_stars(lanes, cm, waiting.slot[k], waiting.count[k], k, reference.data(), quality.data(),
-                          waiting.faces[k]);
+                          faces_first[k]);
 #endif
         waiting.count[k] = 0;
       };
@@ -517,7 +519,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
               }
             const std::size_t l = waiting.count[k]++;
             waiting.slot[k][l] = std::uint32_t(slot);
-            waiting.faces[k][l] = faces;
+            faces_first[k][l] = faces;
             if(waiting.count[k] == lanes) measure_batch(k);
             continue;
           }
@@ -882,12 +884,6 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
   for_each_index(settled.size(), settings.parallel, [&](std::size_t slot) {
     settled[slot] = Settled{0, 0, 0, std::uint8_t(batches ? fan_batch_valence(cm, slot) : 0)};
   });
-  // The vertices of one class sweep waiting for a batch, by valence.
-  struct Waiting_fans
-  {
-    std::uint32_t slot[fan_batch_max_valence + 1][fan_batch_max_lanes];
-    std::uint8_t count[fan_batch_max_valence + 1] = {};
-  };
   // Visits the batch of valence k of `waiting` (full, or what is left at the
   // end of a class sweep), then counts and notes its outcomes.
   const auto visit_batch = [&](Waiting_fans& waiting, std::size_t k, std::uint32_t now, std::size_t& m,
