@@ -398,17 +398,17 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
     return true;
   };
 
-  // The reference normals (from the working copy's faces, before they go
-  // below) and the tiles of the visiting order (from the records and what the
-  // crease check reads, beyond_ring) need nothing of each other: the tiles
-  // grow on one thread while the reference normals take the others (issue 6:
-  // the growth is sequential).
   // The lanes of a batch (see Engine_settings::fan_batch_lanes): for the
   // reference normals, the first measure of the qualities and the TD visits.
   const std::size_t widest_batch = widest_fan_batch();
   const std::size_t lanes =
     settings.fan_batch_lanes == 0 || settings.fan_batch_lanes > widest_batch ? widest_batch : settings.fan_batch_lanes;
   const std::size_t normal_lanes = settings.batch_fan_visits ? lanes : 0;
+  // The reference normals (from the working copy's faces, before they go
+  // below) and the tiles of the visiting order (from the records and what the
+  // crease check reads, beyond_ring) need nothing of each other: the tiles
+  // grow on one thread while the reference normals take the others (issue 6:
+  // the growth is sequential).
   Visit_tiles tiles;
   const auto grow_tiles = [&]() { tiles = grow_visit_tiles(cm, beyond_ring); };
   if(settings.use_safety_constraints)
