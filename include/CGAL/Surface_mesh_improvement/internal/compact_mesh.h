@@ -773,6 +773,8 @@ public:
   }
   // Whether every face is a triangle, its corners read (not released).
   bool all_triangles() const { return uniform_degree_ == 3 && !face_corners_released_; }
+  // The number of corners of every face when all have as many, else 0.
+  std::size_t uniform_face_degree() const { return uniform_degree_; }
   // A hint to the processor that corners_of(f) will be read soon.
   void prefetch_corners_of(std::uint32_t f) const
   {
