@@ -11,6 +11,10 @@
 // slower stretches weigh on all smoothers alike. Prints vertex-iterations per
 // second and the ratio to single-threaded TD; the set-up of a TD call (a call
 // with 0 passes) with and without the jet projection; the peak resident memory.
+// One more row runs two 1-thread TD calls at once, one per thread, each on its
+// own copy: their vertex-iterations per second over one call's are the most a
+// 2-thread call can reach on the machine (its memory, caches and page faults
+// shared), beside the 2-thread target.
 //
 // Scaling series (--scaling A..B, e.g. 0..4): for every S in A..B, a fresh
 // child process reads MESH, subdivides it S times and runs TD on 1 and on 2
@@ -519,7 +523,8 @@ int main(int argc, char** argv)
   }
 
   // --- side by side
-  struct Row { std::string name; double seconds; std::string load; unsigned runs; };
+  // `work`: the calls a run makes, each of `vertex_iterations` (2 for the row of two calls at once).
+  struct Row { std::string name; double seconds; std::string load; unsigned runs; double work; };
   std::vector<Row> rows;
   double td_setup = -1, jet_setup = -1, td_jet = -1, surface_setup = -1, td_surface = -1;
   std::size_t jet_fallbacks = 0;
@@ -546,7 +551,8 @@ int main(int argc, char** argv)
 
     auto report_row = [&] {
       std::cout << "  " << rows.back().name << ": " << format("%.3f", rows.back().seconds) << " s (fastest of "
-                << rows.back().runs << "), " << format("%.2f", vertex_iterations / rows.back().seconds / 1e6)
+                << rows.back().runs << "), "
+                << format("%.2f", rows.back().work * vertex_iterations / rows.back().seconds / 1e6)
                 << " M vertex-iterations/s, peak " << format("%.1f", peak_resident_mib()) << " MiB, load average "
                 << load_average() << std::endl;
     };
@@ -561,6 +567,7 @@ int main(int argc, char** argv)
     {
       std::string name;
       std::function<double()> once;
+      double work = 1;
     };
     auto run = [&](const std::vector<Timed>& smoothers, unsigned rounds) {
       std::vector<double> best(smoothers.size(), 1e300);
@@ -569,7 +576,7 @@ int main(int argc, char** argv)
       const std::string load = one_minute_load();
       for(std::size_t i = 0; i < smoothers.size(); ++i)
       {
-        rows.push_back({smoothers[i].name, best[i], load, rounds});
+        rows.push_back({smoothers[i].name, best[i], load, rounds, smoothers[i].work});
         report_row();
       }
     };
@@ -589,6 +596,19 @@ int main(int argc, char** argv)
 #ifdef CGAL_LINKED_WITH_TBB
     timed.push_back({"TD, quality check, 2 threads", on_copy([&](Mesh& m) { run_td(m, 2, passes); })});
 #endif
+    // What two threads can give on this machine: two 1-thread calls at
+    // once, one per thread, on two copies, with nothing shared but the
+    // memory, the caches and the kernel (page faults). Its speed over TD's on
+    // 1 thread is the most a 2-thread call could reach here.
+    timed.push_back({"two TD calls at once, 1 thread each, each on its own copy", [&] {
+                       Mesh a = base, b = base;
+                       return seconds_of([&] {
+                         std::thread other([&] { SMI::trapezium_drawing(b, CGAL::parameters::number_of_iterations(passes)); });
+                         SMI::trapezium_drawing(a, CGAL::parameters::number_of_iterations(passes));
+                         other.join();
+                       });
+                     },
+                     2});
     if(!only_td)
     {
       timed.push_back({"Laplacian (this package), 1 thread", on_copy([&](Mesh& m) {
@@ -709,13 +729,13 @@ int main(int argc, char** argv)
           << round_trip_text(round_trip_between) << " before the comparison and " << round_trip_text(round_trip_at_end)
           << " after it.\n\n"
           << "| smoother | seconds | runs | M vertex-iterations/s | ns per vertex-iteration | "
-             "TD (1 thread) time / this time | load average (1 min) after |\n"
+             "speed / TD (1 thread) speed | load average (1 min) after |\n"
           << "|---|---:|---:|---:|---:|---:|---:|\n";
     for(const Row& r : rows)
       table << "| " << r.name << " | " << format("%.3f", r.seconds) << " | " << r.runs << " | "
-            << format("%.2f", vertex_iterations / r.seconds / 1e6) << " | "
-            << format("%.0f", r.seconds / vertex_iterations * 1e9) << " | "
-            << format("%.2f", rows.front().seconds / r.seconds) << " | " << r.load << " |\n";
+            << format("%.2f", r.work * vertex_iterations / r.seconds / 1e6) << " | "
+            << format("%.0f", r.seconds / (r.work * vertex_iterations) * 1e9) << " | "
+            << format("%.2f", r.work * rows.front().seconds / r.seconds) << " | " << r.load << " |\n";
     table << "\nSet-up of a TD call, as far as a call with 0 passes goes (the working copy and the walks around the "
              "vertices; such a call returns before the reference normals, the visit schedule and the quality cache, "
              "which the phases below count with pass 1): "
@@ -817,6 +837,7 @@ int main(int argc, char** argv)
   ratio_line("TD 1 thread speed / OpenMesh JacobiLaplaceSmootherT (at least 1x)", openmesh / td1, 1.0,
              td1 > 0 && openmesh > 0);
   ratio_line("TD 2 threads speed / TD 1 thread, side by side (at least 1.8x)", td1 / td2, 1.8, td1 > 0 && td2 > 0);
+  const double two_at_once = find("two TD calls at once");
   if(!scaling.empty())
   {
     double fastest = 1e300, slowest = 0, worst_ratio = 0, worst_speedup = 1e300;
@@ -855,6 +876,10 @@ int main(int argc, char** argv)
   if(compared_vertices > 0 && td_jet > 0)
     targets << "\n(TD + jet projection on " << compared_vertices << " vertices: " << format("%.2f", td_jet / td1)
             << "x the time of TD alone.)\n";
+  if(td1 > 0 && two_at_once > 0)
+    targets << "\n(Two 1-thread TD calls at once, one per thread, each on its own copy: "
+            << format("%.2f", 2 * td1 / two_at_once)
+            << "x the vertex-iterations per second of one call on this machine, the most a 2-thread call could reach.)\n";
   targets << "\n";
   emit(targets.str(), out_dir, "targets.md");
   return 0;
