@@ -12,9 +12,9 @@
 // second and the ratio to single-threaded TD; the set-up of a TD call (a call
 // with 0 passes) with and without the jet projection; the peak resident memory.
 // One more row runs two 1-thread TD calls at once, one per thread, each on its
-// own copy: their vertex-iterations per second over one call's are the most a
-// 2-thread call can reach on the machine (its memory, caches and page faults
-// shared), beside the 2-thread target.
+// own copy: their vertex-iterations per second over one call's say what two
+// threads give on the machine when the work needs no synchronisation (its
+// memory, caches and page faults shared), a yardstick for the 2-thread row.
 //
 // Scaling series (--scaling A..B, e.g. 0..4): for every S in A..B, a fresh
 // child process reads MESH, subdivides it S times and runs TD on 1 and on 2
@@ -596,10 +596,12 @@ int main(int argc, char** argv)
 #ifdef CGAL_LINKED_WITH_TBB
     timed.push_back({"TD, quality check, 2 threads", on_copy([&](Mesh& m) { run_td(m, 2, passes); })});
 #endif
-    // What two threads can give on this machine: two 1-thread calls at
-    // once, one per thread, on two copies, with nothing shared but the
-    // memory, the caches and the kernel (page faults). Its speed over TD's on
-    // 1 thread is the most a 2-thread call could reach here.
+    // What two threads give on this machine without synchronisation: two
+    // 1-thread calls at once, one per thread, on two copies, with nothing
+    // shared but the memory, the caches and the kernel (page faults). Its
+    // speed over TD's on 1 thread is a yardstick for the 2-thread row (not a
+    // bound: a 2-thread call faults the pages of one call, not of two, and
+    // its process may hold its memory otherwise).
     timed.push_back({"two TD calls at once, 1 thread each, each on its own copy", [&] {
                        Mesh a = base, b = base;
                        return seconds_of([&] {
@@ -879,7 +881,7 @@ int main(int argc, char** argv)
   if(td1 > 0 && two_at_once > 0)
     targets << "\n(Two 1-thread TD calls at once, one per thread, each on its own copy: "
             << format("%.2f", 2 * td1 / two_at_once)
-            << "x the vertex-iterations per second of one call on this machine, the most a 2-thread call could reach.)\n";
+            << "x the vertex-iterations per second of one call on this machine, a yardstick for the 2-thread row.)\n";
   targets << "\n";
   emit(targets.str(), out_dir, "targets.md");
   return 0;
