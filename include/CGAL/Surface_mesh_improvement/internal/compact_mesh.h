@@ -773,8 +773,19 @@ public:
   }
   // Whether every face is a triangle, its corners read (not released).
   bool all_triangles() const { return uniform_degree_ == 3 && !face_corners_released_; }
-  // The number of corners of every face when all have as many, else 0.
-  std::size_t uniform_face_degree() const { return uniform_degree_; }
+  // Whether every face index is a face of three or four corners (a face
+  // index that is no face has none), from the corner counts alone.
+  bool every_face_is_a_triangle_or_quad() const
+  {
+    CGAL_precondition(!face_corners_released_);
+    if(uniform_degree_ != 0) return uniform_degree_ == 3 || uniform_degree_ == 4;
+    for(std::size_t f = 0; f + 1 < corner_start_.size(); ++f)
+    {
+      const std::uint32_t d = corner_start_[f + 1] - corner_start_[f];
+      if(d != 3 && d != 4) return false;
+    }
+    return true;
+  }
   // A hint to the processor that corners_of(f) will be read soon.
   void prefetch_corners_of(std::uint32_t f) const
   {

@@ -284,10 +284,11 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 
   // In single precision: a frame for the sign, needed for a whole call, one per face (issue 6: memory).
   Large_array<Vec3f> reference;
-  // (Not a face to check when all have three corners, or all four: the scan
-  // of every star took about 3 ms at 828,673 vertices, on one thread.)
-  const std::size_t uniform_degree = cm.uniform_face_degree();
-  if(settings.use_safety_constraints && uniform_degree != 3 && uniform_degree != 4)
+  // (Not a star to scan when every face has three or four corners, which
+  // the corner counts tell at once: the scan of every star took about 3 ms
+  // at 828,673 vertices, on one thread. Otherwise the stars decide, since a
+  // face with no free corner needs no signed quality.)
+  if(settings.use_safety_constraints && !cm.every_face_is_a_triangle_or_quad())
   {
     // Throw before anything has moved.
     for(std::size_t slot = 0; slot < n_free; ++slot)
