@@ -27,6 +27,8 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <string>
+#include <utility>
 
 namespace SMI = CGAL::Surface_mesh_improvement;
 namespace params = CGAL::parameters;
@@ -698,3 +700,70 @@ TEST(Baselines, ParallelRunsGiveTheSequentialResult)
   }
 }
 #endif
+
+// Every smoother, called as f(pmesh, np) and as f(vertices, pmesh, np), with
+// the named parameters in a variable of its own. Not const: such a pack once
+// also matched the overload with a vertex range (the mesh as the range, the
+// pack as the mesh), and the call did not compile.
+template <class Smoother>
+void expect_a_stored_pack_works(const std::string& name, const Smoother& smoother)
+{
+  Mesh start;
+  SMI::make_height_field_grid(10, SMI::cubic_surface_height, 0.3, 5, start);
+  auto np = params::number_of_iterations(2);
+  Mesh whole = start, ranged = start, inline_np = start;
+  smoother(whole, np);
+  smoother(vertices(ranged), ranged, np);
+  smoother(inline_np, params::number_of_iterations(2));
+  EXPECT_NE(positions(whole), positions(start)) << name << ": the call moved nothing";
+  EXPECT_EQ(positions(whole), positions(inline_np)) << name;
+  EXPECT_EQ(positions(ranged), positions(inline_np)) << name;
+}
+
+#define SMI_TEST_SMOOTHER(f)                                                                               \
+  expect_a_stored_pack_works(#f, [](auto&&... args) { return SMI::f(std::forward<decltype(args)>(args)...); })
+
+TEST(Baselines, NamedParametersHeldInAVariable)
+{
+  SMI_TEST_SMOOTHER(trapezium_drawing);
+  SMI_TEST_SMOOTHER(laplacian_smoothing);
+  SMI_TEST_SMOOTHER(smart_laplacian_smoothing);
+  SMI_TEST_SMOOTHER(angle_based_smoothing);
+  SMI_TEST_SMOOTHER(weighted_angle_based_smoothing);
+  SMI_TEST_SMOOTHER(back_to_discrete_surface_smoothing);
+}
+
+// A count of passes or of step trials that is negative, fractional or absurd
+// is refused, naming the parameter, before anything moves: a negative int once
+// became billions of step halvings or 2^64 passes, a call that never returned.
+TEST(Baselines, BadCountsAreRefusedBeforeAnythingMoves)
+{
+  Mesh start;
+  SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.3, 9, start);
+  const auto refused = [&](const std::string& what, const auto& call) {
+    Mesh m = start;
+    try
+    {
+      call(m);
+      ADD_FAILURE() << what << ": not refused";
+    }
+    catch(const std::invalid_argument& e)
+    {
+      const std::string message = e.what();
+      const std::string name = what.substr(0, what.find('('));
+      EXPECT_NE(message.find(name), std::string::npos) << message;
+    }
+    EXPECT_EQ(positions(m), positions(start)) << what;
+  };
+  refused("number_of_iterations(-1)", [](Mesh& m) { SMI::trapezium_drawing(m, params::number_of_iterations(-1)); });
+  refused("number_of_iterations(2.5)", [](Mesh& m) { SMI::laplacian_smoothing(m, params::number_of_iterations(2.5)); });
+  refused("step_halvings(-1)", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::step_halvings(-1)); });
+  refused("step_halvings(65)", [](Mesh& m) { SMI::smart_laplacian_smoothing(m, SMI::parameters::step_halvings(65)); });
+  refused("step_extensions(-2)", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::step_extensions(-2)); });
+  refused("step_extensions(65)", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::step_extensions(65u)); });
+  // The largest accepted values run.
+  Mesh m = start;
+  const auto report =
+    SMI::trapezium_drawing(m, SMI::parameters::step_halvings(64, SMI::parameters::step_extensions(64)));
+  EXPECT_GT(report.number_of_moves(), 0u);
+}

@@ -18,15 +18,26 @@ namespace Surface_mesh_improvement {
  */
 struct Improvement_report
 {
-  /// number of vertices the smoother was allowed to move: those of the input
-  /// range that are neither on the border, nor constrained, nor isolated
+  /// number of free vertices, those the smoother may move (see the manual,
+  /// \ref SMI_Free): the vertices of the input range, each counted once, that
+  /// are not isolated, not marked in `vertex_is_constrained_map`, not on the
+  /// border (unless `slide_border`), and not an end, a junction or a corner of
+  /// a feature curve, which never move
   std::size_t number_of_free_vertices = 0;
 
   /// for each pass that was run, in order, the number of vertices that moved
   std::vector<std::size_t> moved_vertices_per_pass;
 
-  /// for each pass that was run, the number of candidate positions the quality
-  /// check refused (always 0 when `use_safety_constraints` is `false`)
+  /// for each pass that was run, the number of free vertices that had a
+  /// candidate position but did not move: every position tried (the candidate,
+  /// its shorter steps, the centroid of the untangling step or of
+  /// `centroid_fallback`) was refused, by the quality check or by a bound
+  /// (`maximum_deviation`, `maximum_relative_deviation`, `maximum_normal_change`,
+  /// `maximum_crease_change`). A vertex with no usable candidate (none, not
+  /// finite, or its current position) counts in neither this nor
+  /// `moved_vertices_per_pass`. Always 0 when `use_safety_constraints` is
+  /// `false` and no bound applies (`maximum_crease_change` applies by default as
+  /// soon as `edge_is_constrained_map` marks an edge between two faces)
   std::vector<std::size_t> rejected_moves_per_pass;
 
   /// `true` when the `callback` asked to stop before `number_of_iterations` passes
@@ -49,8 +60,12 @@ struct Improvement_report
   /// without step control these moves would have been refused
   std::size_t moves_after_step_halving = 0;
 
-  /// number of candidate positions refused because they would break `maximum_deviation`
-  /// or `maximum_normal_change`, over all passes
+  /// number of positions tried (candidates, their shorter steps, untangling or
+  /// fallback centroids) that were refused because they would break
+  /// `maximum_deviation`, `maximum_relative_deviation`, `maximum_normal_change`
+  /// or `maximum_crease_change`, over all passes; a vertex may add several per
+  /// pass. A longer step of `step_extensions` that breaks a bound ends the line
+  /// search and is not counted
   std::size_t moves_refused_by_bounds = 0;
 
   /// mean signed quality of the faces around the free vertices before the first

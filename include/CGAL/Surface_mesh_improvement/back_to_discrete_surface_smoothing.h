@@ -43,11 +43,12 @@ namespace Surface_mesh_improvement {
  * positive face becomes non-positive.
  *
  * Visiting order, concurrency and report are those of `trapezium_drawing()`:
- * in place, class after class of vertices sharing no face, each class in the
- * order of `vertices`, with the same result whatever the concurrency tag (the
- * tree is built before the first move and only read afterwards). Border,
- * isolated and constrained vertices never move; the connectivity is never
- * changed. The tangent-plane construction is carried out in double precision;
+ * in place, tile after tile of neighbouring vertices grown from `vertices`,
+ * and within a tile class after class of vertices sharing no face, each class
+ * in the order the tile grew (\ref SMI_Order), with the same result whatever
+ * the concurrency tag (the tree is built before the first move and only read
+ * afterwards). Border, isolated and constrained vertices never move; the
+ * connectivity is never changed. The tangent-plane construction is carried out in double precision;
  * the closest-point query uses the kernel of the mesh.
  *
  * Defined for triangle and quadrilateral meshes, and mixed ones (the faces
@@ -60,7 +61,8 @@ namespace Surface_mesh_improvement {
  * @tparam PolygonMesh a model of `MutableFaceGraph` and `VertexListGraph`, whose faces are triangles or quadrilaterals
  * @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
  *
- * @param vertices the vertices allowed to move, in the order they are visited
+ * @param vertices the vertices allowed to move; their order decides where the tiles start (\ref SMI_Order),
+ *        not the order of the visits
  * @param pmesh the mesh the vertices belong to
  * @param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
  *
@@ -98,19 +100,39 @@ namespace Surface_mesh_improvement {
  *     \cgalParamDefault{`true`}
  *     \cgalParamExtra{Without it every candidate is taken (still on the input surface) and faces can be inverted.}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{the feature edges, as for `trapezium_drawing()`: a vertex on exactly two of them slides
+ *                           along their curve by TD in one dimension instead of this smoother's rule; the ends,
+ *                           junctions and corners of the curves stay}
+ *     \cgalParamDefault{a constant map returning `false`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{package parameters}
+ *     \cgalParamDescription{`acceptance_rule`, `step_halvings`, `step_extensions`, `centroid_fallback`,
+ *                           `maximum_deviation`, `maximum_relative_deviation`, `maximum_normal_change`,
+ *                           `minimum_quality_gain`, `slide_border` and `maximum_crease_change`, given with
+ *                           `CGAL::Surface_mesh_improvement::parameters`: as in the table of `trapezium_drawing()`,
+ *                           with the same defaults. The TD-only `projection`, `centroid_blend` and `widest_partners`
+ *                           are not read.}
+ *     \cgalParamExtra{`acceptance_rule`, `step_extensions`, `centroid_fallback` and `minimum_quality_gain` act
+ *                     through the quality check and have no effect without it; the bounds (and the shorter steps
+ *                     of `step_halvings` when a bound refuses a position) act with the check on or off.}
+ *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * @returns an `Improvement_report`: the number of free vertices, and per pass the
- *          vertices moved and the moves refused by the quality check.
+ *          vertices moved and those left in place because every position tried was
+ *          refused (by the quality check or a bound).
  *
  * @throws std::invalid_argument when the quality check is on and a face around a
  *         free vertex is neither a triangle nor a quadrilateral; the mesh is then
  *         left untouched.
+ *         The same, naming the parameter, when `number_of_iterations`, `step_halvings` or
+ *         `step_extensions` is negative or not a whole number, or one of the last two is above 64.
  *
  * @pre `pmesh` is a valid face graph.
  */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename VertexRange, typename PolygonMesh,
-          typename CGAL_NP_TEMPLATE_PARAMETERS>
+          typename CGAL_NP_TEMPLATE_PARAMETERS CGAL_SMI_NOT_A_PACK(PolygonMesh)>
 Improvement_report back_to_discrete_surface_smoothing(const VertexRange& vertices, PolygonMesh& pmesh,
                                                       const CGAL_NP_CLASS& np = parameters::default_values())
 {

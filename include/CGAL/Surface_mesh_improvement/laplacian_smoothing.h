@@ -23,11 +23,16 @@ namespace Surface_mesh_improvement {
  * surfaces shrink. With `use_safety_constraints(true)` it becomes the smart
  * Laplacian of Canann et al., moves kept only when the local signed quality rises.
  *
- * Same parameters, visiting order and report as `trapezium_drawing()`, except that
- * `use_safety_constraints` defaults to `false`.
+ * Takes the named parameters of `trapezium_drawing()` but the TD-only
+ * `projection`, `centroid_blend` and `widest_partners` (not read here), with
+ * `use_safety_constraints` defaulting to `false`: without the check,
+ * `acceptance_rule`, `step_extensions`, `centroid_fallback` and
+ * `minimum_quality_gain` have no effect, while the bounds still apply.
+ * Visiting order (\ref SMI_Order), concurrency and report are those of
+ * `trapezium_drawing()`.
  */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename VertexRange, typename PolygonMesh,
-          typename CGAL_NP_TEMPLATE_PARAMETERS>
+          typename CGAL_NP_TEMPLATE_PARAMETERS CGAL_SMI_NOT_A_PACK(PolygonMesh)>
 Improvement_report laplacian_smoothing(const VertexRange& vertices, PolygonMesh& pmesh,
                                        const CGAL_NP_CLASS& np = parameters::default_values())
 {

@@ -73,13 +73,12 @@ inline std::size_t quality_bin(double q)
  *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
  *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
  *   \cgalParamNEnd
- *   \cgalParamNBegin{geom_traits}
- *     \cgalParamDescription{an instance of a geometric traits class, a model of `Kernel`}
- *   \cgalParamNEnd
  *   \cgalParamNBegin{face_index_map}
  *     \cgalParamDescription{a property map associating to each face a unique index}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
+ *
+ * @throws std::invalid_argument naming the first face that is neither a triangle nor a quadrilateral.
  */
 template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Quality_statistics quality_statistics(const PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
@@ -171,6 +170,23 @@ constexpr double degrees_per_radian = 180.0 / M_PI;
  * - deviation: distance from each vertex of `result` (isolated vertices left out)
  *   to the surface of `original` (closest point with an AABB tree), also divided by
  *   the bounding-box diagonal of the vertices of `original` that are on a face.
+ *
+ * @param original the mesh before smoothing
+ * @param result the mesh after smoothing
+ * @param np_original an optional sequence of \ref bgl_namedparameters "Named Parameters" for `original`
+ *        among the ones listed below
+ * @param np_result an optional sequence of \ref bgl_namedparameters "Named Parameters" for `result`,
+ *        the same as for `np_original`
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of the mesh (`original` for
+ *                           `np_original`, `result` for `np_result`)}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh1>::%vertex_descriptor`
+ *                    (`PolygonMesh2` for `np_result`) as key type and `%Point_3` as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, original)`, or `result` for `np_result`}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
  *
  * @throws std::invalid_argument when the two meshes do not have the same numbers of
  *         vertices, edges and faces.
@@ -357,6 +373,15 @@ struct Height_field_comparison
  * the surface (`E` of the paper), and the discrete normals and curvatures of
  * `shape_change()` against the analytic ones at the closest point of the surface.
  * The mesh must be oriented counter-clockwise seen from `+z`.
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
+ *                    as key type and `%Point_3` as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
  */
 template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Height_field_comparison compare_with_height_field(const PolygonMesh& pmesh, const Height_field& surface,

@@ -98,6 +98,9 @@ double quad_signed_quality(const Point_3& a, const Point_3& b, const Point_3& c,
  * \cgalNamedParamsEnd
  *
  * @returns `true` when `pmesh` was recognized as a plane mesh.
+ *
+ * @throws std::invalid_argument naming the first face that is neither a triangle nor a quadrilateral;
+ *         no normal is then written.
  */
 template <typename PolygonMesh, typename FaceNormalMap, typename CGAL_NP_TEMPLATE_PARAMETERS>
 bool reference_face_normals(const PolygonMesh& pmesh, FaceNormalMap normals,
@@ -144,9 +147,6 @@ bool reference_face_normals(const PolygonMesh& pmesh, FaceNormalMap normals,
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
  *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{geom_traits}
- *     \cgalParamDescription{an instance of a geometric traits class, a model of `Kernel`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{face_index_map}
  *     \cgalParamDescription{a property map associating to each face a unique index}

@@ -106,22 +106,28 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  * (the plane normal for a plane mesh).
  *
  * Vertices are processed in place, so that a vertex sees the moves made before
- * it in the same pass: the vertices of `vertices` are split into classes of
- * vertices that share no face, visited class after class, each class in the
- * order of `vertices`. The result is deterministic, and the same whatever the
- * concurrency tag and the number of threads.
- * Border vertices, isolated vertices and constrained vertices never move.
+ * it in the same pass. The free vertices are cut into tiles of neighbouring
+ * vertices, each grown breadth-first from the first free vertex of `vertices`
+ * that no tile holds yet; a pass runs the tiles round by round (no two tiles
+ * of a round are neighbours), and each tile visits its colour classes (vertices that share no
+ * face) one after the other, the vertices of a class in the order the tile
+ * grew (see the manual, \ref SMI_Order). The result is deterministic, and the
+ * same whatever the concurrency tag and the number of threads.
+ * Border vertices (unless `slide_border`), isolated vertices, constrained
+ * vertices and the ends, junctions and corners of feature curves never move
+ * (\ref SMI_Free).
  * The connectivity is never changed. Computations are carried out in double
  * precision.
  *
  * @tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` or
- *         `CGAL::Parallel_if_available_tag`: with TBB (`CGAL::TBB_support`), the vertices of a class
- *         are moved concurrently
+ *         `CGAL::Parallel_if_available_tag`: with TBB (`CGAL::TBB_support`), the tiles of a round
+ *         are run concurrently (sequentially with `maximum_normal_change`)
  * @tparam VertexRange a model of `Range` whose value type is `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
  * @tparam PolygonMesh a model of `MutableFaceGraph` and `VertexListGraph`, whose faces are triangles or quadrilaterals
  * @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
  *
- * @param vertices the vertices allowed to move, in the order they are visited
+ * @param vertices the vertices allowed to move; their order decides where the tiles start (\ref SMI_Order),
+ *        not the order of the visits
  * @param pmesh the mesh the vertices belong to
  * @param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
  *
@@ -169,14 +175,14 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *   \cgalParamNEnd
  *   \cgalParamNBegin{step_halvings}
  *     \cgalParamDescription{(package parameter) how many times a refused step is halved and tried again}
- *     \cgalParamType{unsigned int}
+ *     \cgalParamType{unsigned int, at most 64}
  *     \cgalParamDefault{`0`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{step_extensions}
  *     \cgalParamDescription{(package parameter) line search: once a step is kept, how many times it is doubled and
  *                           tried again; a longer step replaces the kept one while it passes the quality check and
  *                           the bounds and raises the mean quality of the faces around the vertex further}
- *     \cgalParamType{unsigned int}
+ *     \cgalParamType{unsigned int, at most 64}
  *     \cgalParamDefault{`0` (the paper's behaviour)}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{centroid_fallback}
@@ -324,18 +330,20 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  * \cgalNamedParamsEnd
  *
  * @returns an `Improvement_report`: the number of free vertices, per pass the
- *          vertices moved and the moves refused by the quality check, and with a
- *          `projection` the number of vertices whose projection fell back.
+ *          vertices moved and those left in place because every position tried was
+ *          refused (by the quality check or a bound), and with a `projection` the
+ *          number of vertices whose projection fell back.
  *
  * @throws std::invalid_argument when the quality check is on and a face around a
  *         free vertex is neither a triangle nor a quadrilateral, or when `projection` is
- *         `Projection::JET` without Eigen, when `centroid_blend` is outside [0, 1] or `widest_partners` is not 1 or 2; the mesh
- *         is then left untouched.
+ *         `Projection::JET` without Eigen, when `centroid_blend` is outside [0, 1] or `widest_partners` is not 1 or 2,
+ *         or when `number_of_iterations`, `step_halvings` or `step_extensions` is negative or not a
+ *         whole number, or `step_halvings` or `step_extensions` is above 64; the mesh is then left untouched.
  *
  * @pre `pmesh` is a valid face graph.
  */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename VertexRange, typename PolygonMesh,
-          typename CGAL_NP_TEMPLATE_PARAMETERS>
+          typename CGAL_NP_TEMPLATE_PARAMETERS CGAL_SMI_NOT_A_PACK(PolygonMesh)>
 Improvement_report trapezium_drawing(const VertexRange& vertices, PolygonMesh& pmesh,
                                      const CGAL_NP_CLASS& np = parameters::default_values())
 {
@@ -346,10 +354,13 @@ Improvement_report trapezium_drawing(const VertexRange& vertices, PolygonMesh& p
   if(!(td.centroid_blend >= 0 && td.centroid_blend <= 1))
     throw std::invalid_argument("Surface_mesh_improvement: centroid_blend must lie in [0, 1], not " +
                                 std::to_string(td.centroid_blend));
-  td.widest_partners = parameters::choose_parameter(parameters::get_parameter(np, internal_np::widest_partners_t()), 1u);
-  if(td.widest_partners != 1 && td.widest_partners != 2)
+  // Read in the caller's type, so that -1 is named as -1.
+  const auto widest = parameters::choose_parameter(parameters::get_parameter(np, internal_np::widest_partners_t()), 1u);
+  if(!(widest == 1 || widest == 2))
     throw std::invalid_argument("Surface_mesh_improvement: widest_partners must be 1 or 2, not " +
-                                std::to_string(td.widest_partners));
+                                std::to_string(widest));
+  td.widest_partners = static_cast<unsigned int>(widest);
+  (void)internal::checked_counts(np); // before the projections are prepared (run_smoother() reads them again)
   if(projection != Projection::NONE)
     return internal::trapezium_drawing_with_projection<ConcurrencyTag>(vertices, pmesh, projection, td, np);
   return internal::run_smoother<ConcurrencyTag>(vertices, pmesh, td, np, /*safety_by_default=*/true);

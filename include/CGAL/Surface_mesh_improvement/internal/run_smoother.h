@@ -17,11 +17,34 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
+
+// The last template parameter of the overloads f(vertices, pmesh, np) of the
+// smoothers: see internal::is_named_parameters. (The reference manual, built
+// with this macro empty, shows the signature a caller writes.)
+#define CGAL_SMI_NOT_A_PACK(PolygonMesh)                                                                          \
+  , typename = std::enable_if_t<!CGAL::Surface_mesh_improvement::internal::is_named_parameters<PolygonMesh>::value>
 
 namespace CGAL {
 namespace Surface_mesh_improvement {
 namespace internal {
+
+// Whether `T` is a named-parameter pack. Every smoother has the overloads
+// f(vertices, pmesh, np) and f(pmesh, np); with a pack held in a non-const
+// variable, f(mesh, np) also matched the first (the mesh as the vertex range,
+// the pack as the mesh) and the call was ambiguous. The first overload is
+// left out for such a `PolygonMesh` (CGAL_SMI_NOT_A_PACK, above).
+template <class T>
+struct is_named_parameters : std::false_type
+{
+};
+template <class T, class Tag, class Base>
+struct is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base>> : std::true_type
+{
+};
 
 template <class PolygonMesh, class VertexPointMap>
 double bounding_box_diagonal(const PolygonMesh& pmesh, VertexPointMap vpm)
@@ -36,6 +59,65 @@ double bounding_box_diagonal(const PolygonMesh& pmesh, VertexPointMap vpm)
     hi = {(std::max)(hi.x, p.x), (std::max)(hi.y, p.y), (std::max)(hi.z, p.z)};
   }
   return lo.x <= hi.x ? length(hi - lo) : 0.;
+}
+
+// A count given as a named parameter, read in the caller's type: a negative
+// `int` converted to an unsigned count became about 4e9 step halvings or 2^64
+// passes, a call that never returned. Refuses a negative or fractional value,
+// and one above `at_most`, naming the parameter.
+template <class Count>
+std::size_t checked_count(const Count& value, const char* name,
+                          std::size_t at_most = (std::numeric_limits<std::size_t>::max)())
+{
+  static_assert(std::is_arithmetic<Count>::value, "Surface_mesh_improvement: a count must be a number");
+  const auto refuse = [&](const char* why) {
+    throw std::invalid_argument(std::string("Surface_mesh_improvement: ") + name + " must be " + why + ", not " +
+                                std::to_string(value));
+  };
+  if constexpr(std::is_floating_point<Count>::value)
+  {
+    if(!(value >= 0 && value == std::floor(value))) refuse("a whole number of at least 0");
+    if(!(value <= Count(at_most))) refuse(("at most " + std::to_string(at_most)).c_str());
+  }
+  else
+  {
+    if constexpr(std::is_signed<Count>::value)
+      if(value < 0) refuse("at least 0");
+    if(static_cast<std::make_unsigned_t<Count>>(value) > at_most) refuse(("at most " + std::to_string(at_most)).c_str());
+  }
+  return std::size_t(value);
+}
+
+// A refused step is halved at most this many times, and a kept one doubled at
+// most this many times: 2^-64 of a step is below the resolution of a double
+// coordinate, and 2^64 times a step is off any mesh.
+constexpr std::size_t max_step_halvings = 64;
+constexpr std::size_t max_step_extensions = 64;
+
+// The counts every smoother reads (number_of_iterations, step_halvings,
+// step_extensions), checked. TD with a projection reads them before its
+// projections are prepared, so that a bad one costs no fit.
+struct Checked_counts
+{
+  std::size_t passes = 1;
+  unsigned int step_halvings = 0;
+  unsigned int step_extensions = 0;
+};
+
+template <class NamedParameters>
+Checked_counts checked_counts(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace smi_np = Surface_mesh_improvement::internal_np;
+  Checked_counts c;
+  c.passes = checked_count(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 1),
+                           "number_of_iterations");
+  c.step_halvings = static_cast<unsigned int>(checked_count(
+    choose_parameter(get_parameter(np, smi_np::step_halvings_t()), 0u), "step_halvings", max_step_halvings));
+  c.step_extensions = static_cast<unsigned int>(checked_count(
+    choose_parameter(get_parameter(np, smi_np::step_extensions_t()), 0u), "step_extensions", max_step_extensions));
+  return c;
 }
 
 // Reads the named parameters every smoother shares and runs `rule` in the
@@ -65,7 +147,8 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
   auto vim = CGAL::get_initialized_vertex_index_map(pmesh, np);
 
   Engine_settings settings;
-  settings.number_of_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
+  const Checked_counts counts = checked_counts(np);
+  settings.number_of_iterations = counts.passes;
   settings.use_safety_constraints =
     choose_parameter(get_parameter(np, internal_np::use_safety_constraints), safety_by_default);
   settings.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
@@ -79,7 +162,7 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
 
   namespace smi_np = Surface_mesh_improvement::internal_np;
   settings.acceptance = choose_parameter(get_parameter(np, smi_np::acceptance_rule_t()), Acceptance::STRICT);
-  settings.step_halvings = choose_parameter(get_parameter(np, smi_np::step_halvings_t()), 0u);
+  settings.step_halvings = counts.step_halvings;
   settings.maximum_deviation = choose_parameter(get_parameter(np, smi_np::maximum_deviation_t()), HUGE_VAL);
   const double relative = choose_parameter(get_parameter(np, smi_np::maximum_relative_deviation_t()), HUGE_VAL);
   if(relative < HUGE_VAL)
@@ -91,7 +174,7 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
   settings.maximum_crease_change_degrees =
     choose_parameter(get_parameter(np, smi_np::maximum_crease_change_t()), 1.0);
   settings.centroid_fallback = choose_parameter(get_parameter(np, smi_np::centroid_fallback_t()), false);
-  settings.step_extensions = choose_parameter(get_parameter(np, smi_np::step_extensions_t()), 0u);
+  settings.step_extensions = counts.step_extensions;
 
   return move_nodes(vertex_range, pmesh, vpm, is_constrained, is_feature, vim, fim, gt, rule, settings);
 }
