@@ -8,7 +8,15 @@
 //
 // INPUT is any mesh file CGAL reads (OFF, OBJ, PLY, STL, ...) made of triangles
 // and/or quadrilaterals; without it, a jittered grid of the cubic surface
-// z = 4x^3 + 6y^3 is generated. OUTPUT defaults to trapezium_drawing_result.off.
+// z = 4x^3 + 6y^3 is generated, jittered enough that some of its faces are
+// folded over. OUTPUT defaults to trapezium_drawing_result.off.
+//
+// The paper's rule keeps a move only when the worst face around the vertex
+// gets better, so the smallest quality rises; the mean need not (on a grid
+// jittered by 0.2 grid steps it stays where it was). The qualities printed here
+// are measured on each mesh alone: the quality check works in the frame of the
+// input's face normals, where no face turns over, and a face nearly on edge in
+// one frame can have a negative quality in the other.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -62,8 +70,8 @@ int main(int argc, char* argv[])
   }
   else
   {
-    // 32 x 32 cells, interior vertices moved by up to 0.2 grid steps.
-    SMI::make_height_field_grid(32, SMI::cubic_surface_height, 0.2, /*seed=*/1, mesh);
+    // 32 x 32 cells, interior vertices moved by up to 0.45 grid steps: 25 faces folded.
+    SMI::make_height_field_grid(32, SMI::cubic_surface_height, 0.45, /*seed=*/1, mesh);
   }
   std::cout << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
 
@@ -81,7 +89,7 @@ int main(int argc, char* argv[])
     std::cout << report.number_of_free_vertices << " free vertices\n";
     for(std::size_t pass = 0; pass < report.number_of_passes(); ++pass)
       std::cout << "pass " << pass + 1 << ": " << report.moved_vertices_per_pass[pass] << " moved, "
-                << report.rejected_moves_per_pass[pass] << " refused by the quality check\n";
+                << report.rejected_moves_per_pass[pass] << " refused by the quality check\n"; // (and by the bounds, had any been given)
     std::cout << "signed quality before: min " << before.min << ", mean " << before.mean << ", inverted "
               << before.inverted << "\n"
               << "signed quality after:  min " << after.min << ", mean " << after.mean << ", inverted "

@@ -30,6 +30,7 @@
 #include <CGAL/Surface_mesh_improvement/measures.h>
 #include <CGAL/Surface_mesh_improvement/signed_quality.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/assertions_behaviour.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -674,6 +675,7 @@ std::string change_json(const SMI::Change& c)
 struct Comparison
 {
   std::size_t vertices = 0, isolated = 0, faces = 0;
+  bool closed = true; // without a border, the signed volume is the volume inside
   SMI::Shape_change change;
   std::optional<Quality_statistics> quality_original, quality_result; // none unless triangles and quads only
 };
@@ -688,6 +690,7 @@ Comparison compared(const Polygon_soup& original_soup, const std::string& origin
   c.vertices = original.number_of_vertices();
   c.isolated = original_soup.points.size() - original.number_of_vertices();
   c.faces = original.number_of_faces();
+  c.closed = CGAL::is_closed(original);
   c.change = processing("cannot compare the meshes", [&] { return SMI::shape_change(original, result); });
   if(has_signed_quality(original))
   {
@@ -721,7 +724,8 @@ void print_comparison_text(std::ostream& os, const Comparison& c, const std::str
   os << "compare: " << in_quotes(original_path) << " -> " << in_quotes(result_path) << ", " << c.vertices << " vertices";
   if(c.isolated > 0) os << " (" << c.isolated << " isolated left out)";
   os << ", " << c.faces << " faces\n";
-  std::snprintf(line, sizeof(line), "  volume change        %14.6g %%\n", c.change.volume_change_percent);
+  std::snprintf(line, sizeof(line), "  volume change        %14.6g %%%s\n", c.change.volume_change_percent,
+                c.closed ? "" : " (open mesh: a sum of pyramids, not a volume)");
   os << line;
   std::snprintf(line, sizeof(line), "  change               %14s %14s\n", "max", "mean");
   os << line;
@@ -1119,7 +1123,8 @@ int run_smooth(const std::vector<std::string>& args)
   if(quiet) return exit_success;
   std::ostringstream os;
   os << "smooth: method " << method->name << ", " << report.number_of_passes() << " pass"
-     << (report.number_of_passes() == 1 ? "" : "es") << ", " << (has_threads ? threads : 1u) << " thread"
+     << (report.number_of_passes() == 1 ? "" : "es")
+     << (report.number_of_free_vertices == 0 && options.iterations > 0 ? " (no free vertex)" : "") << ", " << (has_threads ? threads : 1u) << " thread"
      << ((has_threads ? threads : 1u) == 1 ? "" : "s") << ", " << mesh.number_of_vertices() << " vertices ("
      << report.number_of_free_vertices << " free), " << mesh.number_of_faces() << " faces\n";
 

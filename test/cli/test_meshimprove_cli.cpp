@@ -787,6 +787,9 @@ TEST_F(Cli, CompareAFileWithItselfGivesZeros)
                           "relative deviation", "original", "result", "inverted faces", "[0.8, 1]",
                           "1 isolated left out"})
     EXPECT_NE(text.find(word), std::string::npos) << word << "\n" << text;
+  // The sphere is closed: its volume change is a volume change.
+  const std::string closed = ok("compare " + q(file("sphere.off")) + " " + q(file("sphere.off")));
+  EXPECT_EQ(closed.find("open mesh"), std::string::npos) << closed;
 }
 
 TEST_F(Cli, CompareMeasuresASmoothing)
@@ -820,6 +823,9 @@ TEST_F(Cli, CompareMeasuresASmoothing)
   }
   EXPECT_GT(c.change.at("normal_change_deg").max, 0.0);
   EXPECT_FALSE(std::isnan(c.volume_change_percent));
+  // The grid is open: the table says its "volume" is none.
+  const std::string table = ok("compare " + q(file("grid.off")) + " " + q(file("td.off")));
+  EXPECT_NE(table.find("(open mesh: a sum of pyramids, not a volume)"), std::string::npos) << table;
   // The quality of both, as `quality --json` measures them.
   EXPECT_EQ(c.quality_original + "\n", ok("quality --json " + q(file("grid.off"))));
   EXPECT_EQ(c.quality_result + "\n", ok("quality --json " + q(file("td.off"))));
@@ -1896,3 +1902,13 @@ bool built_with(const Cli&, const std::string& feature)
 }
 
 } // namespace
+
+// A mesh whose vertices are all on the border has nothing to move: the
+// summary says why no pass ran, and the file is written unchanged.
+TEST_F(Cli, SmoothWithNoFreeVertexSaysSo)
+{
+  write_file(file("triangle.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string summary = ok("smooth " + q(file("triangle.off")) + " " + q(file("out.off")));
+  EXPECT_NE(summary.find("0 passes (no free vertex)"), std::string::npos) << summary;
+  expect_same_faces(parse_off(read_file(file("triangle.off"))), parse_off(read_file(file("out.off"))));
+}
