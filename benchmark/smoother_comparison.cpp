@@ -232,8 +232,8 @@ std::string format(const char* fmt, double value)
 // threads, pinned one to each, take turns on one atomic, 100,000 times; the
 // fastest of 5 rounds, in ns. On a VM it tells how far apart the host put the
 // two CPUs: from one run to the next it changed the 2-thread speed-up of the
-// small sizes more than any change of the code (RESULTS.md, section "The join
-// on all threads"). Negative where it cannot be measured.
+// small sizes more than any change of the code (HISTORY.md, section "The
+// join on all threads"). Negative where it cannot be measured.
 double cpu_round_trip_ns()
 {
 #if defined(__linux__)
