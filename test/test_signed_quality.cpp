@@ -3,6 +3,7 @@
 
 #include <CGAL/Surface_mesh_improvement/generators.h>
 #include <CGAL/Surface_mesh_improvement/signed_quality.h>
+#include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 
@@ -141,4 +142,48 @@ TEST(FaceQualities, RejectsAPentagonNamingIt)
   {
     EXPECT_NE(std::string(e.what()).find("face 0 has 5 sides"), std::string::npos) << e.what();
   }
+}
+
+// A closed tetrahedron, faces outward: every face points more than 90 degrees
+// away from the sum of its three neighbours, so none is "sound" by that test;
+// with no sound face around them the faces keep their own normals (the sum of
+// all the faces around pointed inwards, and every face read as inverted).
+TEST(ReferenceNormals, ClosedTetrahedronIsNotInverted)
+{
+  Mesh m;
+  const vertex_descriptor a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)),
+                          c = m.add_vertex(Point(0, 1, 0)), d = m.add_vertex(Point(0, 0, 1));
+  m.add_face(a, c, b);
+  m.add_face(a, b, d);
+  m.add_face(a, d, c);
+  m.add_face(b, c, d);
+  ASSERT_TRUE(CGAL::is_closed(m));
+  ASSERT_TRUE(CGAL::Polygon_mesh_processing::is_outward_oriented(m));
+  const auto normals = reference_normals(m);
+  for(face_descriptor f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    const Point& p = m.point(source(h, m));
+    const Point& q = m.point(target(h, m));
+    const Point& r = m.point(target(next(h, m), m));
+    EXPECT_GT(normals.at(f) * CGAL::cross_product(q - p, r - p), 0.0) << "face " << std::size_t(f);
+  }
+  const Quality_summary s = quality_along(m, normals);
+  EXPECT_EQ(s.inverted, 0u);
+  EXPECT_GT(s.min, 0.0);
+  // Nothing to untangle: TD keeps every face the right way out, and the worst one no worse.
+  SMI::trapezium_drawing(m, CGAL::parameters::number_of_iterations(10));
+  EXPECT_EQ(quality_along(m, normals).inverted, 0u);
+  EXPECT_GE(quality_along(m, normals).min, s.min);
+}
+
+// The reference normals of a mesh of float points, in its own kernel.
+TEST(ReferenceNormals, FloatKernel)
+{
+  using K = CGAL::Simple_cartesian<float>;
+  CGAL::Surface_mesh<K::Point_3> m;
+  SMI::make_height_field_grid(6, SMI::cubic_surface_height, 0.2, 3, m);
+  auto normals = m.add_property_map<CGAL::Surface_mesh<K::Point_3>::Face_index, K::Vector_3>("f:n").first;
+  EXPECT_FALSE(SMI::reference_face_normals(m, normals));
+  for(auto f : faces(m)) EXPECT_NEAR(normals[f].squared_length(), 1.0f, 1e-5f);
 }

@@ -2,6 +2,7 @@
 #include "test_support.h"
 
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Surface_mesh_improvement/generators.h>
 #include <CGAL/Surface_mesh_improvement/laplacian_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
@@ -214,4 +215,78 @@ TYPED_TEST(TrapeziumDrawingGeneric, SameResultOnEveryMeshAndKernel)
     EXPECT_EQ(p[i].y(), q[i].y());
     EXPECT_EQ(p[i].z(), q[i].z());
   }
+}
+
+// A vertex on a face with a coordinate that is NaN or infinite is refused,
+// naming the vertex, before anything moves: on every path (plain, projected,
+// bounded, a baseline without the quality check). It once crashed the jet fits
+// and the AABB trees of the bounds, and froze its neighbours silently.
+TEST(TrapeziumDrawing, NonFinitePointsAreRefusedBeforeAnythingMoves)
+{
+  for(const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL})
+  {
+    Mesh start;
+    SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.3, 4, start);
+    const vertex_descriptor v(30);
+    start.point(v) = Point(start.point(v).x(), bad, start.point(v).z());
+    const auto refused = [&](const std::string& what, const auto& call) {
+      Mesh m = start;
+      try
+      {
+        call(m);
+        ADD_FAILURE() << what << ": not refused";
+      }
+      catch(const std::invalid_argument& e)
+      {
+        EXPECT_NE(std::string(e.what()).find("vertex 30 "), std::string::npos) << e.what();
+      }
+      const auto p = positions(m), q = positions(start);
+      ASSERT_EQ(p.size(), q.size());
+      for(std::size_t i = 0; i < p.size(); ++i)
+        if(i != 30) EXPECT_EQ(p[i], q[i]) << what << ", vertex " << i;
+    };
+    refused("td", [](Mesh& m) { SMI::trapezium_drawing(m); });
+    refused("td, jet", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::JET)); });
+    refused("td, bound", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::maximum_relative_deviation(0.01)); });
+    refused("laplacian", [](Mesh& m) { SMI::laplacian_smoothing(m); });
+  }
+  // An isolated vertex is no part of the surface: its coordinates are not read.
+  Mesh m;
+  SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.3, 4, m);
+  m.add_vertex(Point(std::nan(""), 0, 0));
+  EXPECT_GT(SMI::trapezium_drawing(m).number_of_moves(), 0u);
+}
+
+// An exception from the callback reaches the caller, and the mesh holds the
+// moves made before it whatever the point map: worked on in place (a
+// Surface_mesh of doubles) or through a copy written back (a Polyhedron_3).
+TEST(TrapeziumDrawing, AnExceptionFromTheCallbackLeavesTheMovesMadeSoFar)
+{
+  struct Stop
+  {
+  };
+  Mesh grid;
+  SMI::make_height_field_grid(200, SMI::cubic_surface_height, 0.3, 6, grid); // 39,601 free vertices
+  const auto normals = reference_normals(grid);
+  // Thrown at the first call within pass 1 (after 16384 visits), on both paths.
+  const auto throw_mid_pass = [](double share) -> bool {
+    if(share > 0 && share < 1) throw Stop();
+    return true;
+  };
+  Mesh in_place = grid;
+  EXPECT_THROW(SMI::trapezium_drawing(in_place, CGAL::parameters::callback(throw_mid_pass)), Stop);
+  EXPECT_NE(positions(in_place), positions(grid));
+  EXPECT_LE(quality_along(in_place, normals).inverted, quality_along(grid, normals).inverted);
+
+  CGAL::Polyhedron_3<Epick> copied;
+  CGAL::copy_face_graph(grid, copied);
+  const auto start = [&] {
+    std::vector<Point> p;
+    for(auto v : vertices(copied)) p.push_back(v->point());
+    return p;
+  }();
+  EXPECT_THROW(SMI::trapezium_drawing(copied, CGAL::parameters::callback(throw_mid_pass)), Stop);
+  std::vector<Point> after;
+  for(auto v : vertices(copied)) after.push_back(v->point());
+  EXPECT_NE(after, start) << "the moves made before the exception are written back";
 }

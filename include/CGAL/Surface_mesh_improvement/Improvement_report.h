@@ -69,7 +69,8 @@ struct Improvement_report
   std::size_t moves_refused_by_bounds = 0;
 
   /// mean signed quality of the faces around the free vertices before the first
-  /// pass and after each pass (empty when the quality check is off)
+  /// pass and after each pass (empty when the quality check is off, when there
+  /// is no free vertex, and when `number_of_iterations` is 0)
   std::vector<double> mean_star_quality;
 
   /// number of passes run; the last one may be partial when `interrupted` is `true`

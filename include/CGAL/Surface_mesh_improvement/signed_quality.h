@@ -77,8 +77,10 @@ double quad_signed_quality(const Point_3& a, const Point_3& b, const Point_3& c,
  *   neighbours): its own unit normal. A sound face then reads negative exactly
  *   when it has turned over by more than 90 degrees;
  * - for a folded or degenerate face: the normalized sum of the vector areas of
- *   the sound faces sharing a vertex with it (of all of them when none is sound),
- *   so that a face folded over its neighbourhood reads negative.
+ *   the sound faces sharing a vertex with it, so that a face folded over its
+ *   neighbourhood reads negative; with no sound face around, its own unit normal
+ *   (a tetrahedron's faces all point away from their neighbours' sum), and for a
+ *   degenerate face the normalized sum of all the faces around it.
  *
  * @tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles or quadrilaterals
  * @tparam FaceNormalMap a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor`
@@ -117,7 +119,8 @@ bool reference_face_normals(const PolygonMesh& pmesh, FaceNormalMap normals,
   for(auto f : faces(pmesh))
   {
     const internal::Vec3& n = reference.normal_of_face[get(fim, f)];
-    put(normals, f, gt.construct_vector_3_object()(n.x, n.y, n.z));
+    using FT = typename GeomTraits::FT; // (a float kernel has no constructor from doubles)
+    put(normals, f, gt.construct_vector_3_object()(FT(n.x), FT(n.y), FT(n.z)));
   }
   return reference.plane_mesh;
 }

@@ -49,6 +49,7 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
 #ifdef CGAL_LINKED_WITH_TBB
   parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
 #endif
+  check_finite_points(pmesh, vpm); // before the fits (run_smoother() checks again)
   // The vertices the rule will be asked about: one plane or one fit each.
   const std::vector<vertex_descriptor> prepared = projection_vertices(vertex_range, pmesh, is_constrained, vim);
 
@@ -121,7 +122,10 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *
  * @tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` or
  *         `CGAL::Parallel_if_available_tag`: with TBB (`CGAL::TBB_support`), the tiles of a round
- *         are run concurrently (sequentially with `maximum_normal_change`)
+ *         are run concurrently (sequentially with `maximum_normal_change`). The property maps given are
+ *         then read from several threads at once, so their `get()` must not write: a
+ *         `boost::associative_property_map` over a `std::map` inserts the keys it lacks (give every key a
+ *         value first, or use `CGAL::Boolean_property_map` over a `std::set`, or a property of the mesh)
  * @tparam VertexRange a model of `Range` whose value type is `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
  * @tparam PolygonMesh a model of `MutableFaceGraph` and `VertexListGraph`, whose faces are triangles or quadrilaterals
  * @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -313,7 +317,12 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamExtra{It is called with the share of the work done, in `[0, 1]`, after every 16384 vertices
  *                     and after every pass. If it returns `false`, the smoother stops; the moves already made stay.}
  *     \cgalParamExtra{At the end of a pass the mesh holds the positions of that pass, so the callback may
- *                     read it (without modifying it); calls within a pass see the mesh as of the last pass end.}
+ *                     read it (without modifying it). Calls within a pass see the mesh as of the last pass end,
+ *                     or, where the points are worked on in place (a `Surface_mesh` of `double` points, with
+ *                     a point property of the mesh and its own vertex indices), with the moves of the pass so
+ *                     far. An exception thrown by the
+ *                     callback reaches the caller; the mesh then holds the moves made before it, for any
+ *                     point map.}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_index_map}
  *     \cgalParamDescription{a property map associating to each vertex of `pmesh` a unique index between `0` and `num_vertices(pmesh) - 1`}
@@ -338,7 +347,8 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *         free vertex is neither a triangle nor a quadrilateral, or when `projection` is
  *         `Projection::JET` without Eigen, when `centroid_blend` is outside [0, 1] or `widest_partners` is not 1 or 2,
  *         or when `number_of_iterations`, `step_halvings` or `step_extensions` is negative or not a
- *         whole number, or `step_halvings` or `step_extensions` is above 64; the mesh is then left untouched.
+ *         whole number, or `step_halvings` or `step_extensions` is above 64, or when a vertex on a face has a coordinate
+ *         that is not finite (NaN or infinite); the mesh is then left untouched.
  *
  * @pre `pmesh` is a valid face graph.
  */

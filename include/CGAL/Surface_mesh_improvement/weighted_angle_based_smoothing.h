@@ -130,6 +130,7 @@ namespace Surface_mesh_improvement {
  *         not a triangle; the mesh is then left untouched.
  *         The same, naming the parameter, when `number_of_iterations`, `step_halvings` or
  *         `step_extensions` is negative or not a whole number, or one of the last two is above 64.
+ *         The same when a vertex on a face has a coordinate that is not finite (NaN or infinite).
  *
  * @pre `pmesh` is a valid face graph.
  */

@@ -30,6 +30,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <iterator>
 #include <memory>
@@ -91,6 +92,28 @@ constexpr double positive_quality_margin = 1e-12;
 constexpr double curve_corner_cosine = 0.70710678118654752; // cos(45 degrees)
 
 // One decision of the quality check, for observers (tests, diagnostics).
+// Calls `f` when the scope is left by an exception (from the callback, a rule
+// or an allocation): the passes' write-back then still runs, so that the mesh
+// holds the moves made so far whatever the point map (a mesh worked on in
+// place holds them anyway). An exception of `f` itself is dropped: the first
+// one is the caller's.
+template <class F>
+struct Call_on_unwind
+{
+  F& f;
+  const int exceptions_before = std::uncaught_exceptions();
+  ~Call_on_unwind()
+  {
+    if(std::uncaught_exceptions() > exceptions_before) try
+      {
+        f();
+      }
+      catch(...)
+      {
+      }
+  }
+};
+
 struct Move_decision
 {
   Vec3 old_position, candidate;
@@ -965,6 +988,7 @@ Improvement_report move_nodes(const VertexRange& vertex_range, PolygonMesh& pmes
 #endif
 
   const double total_work = double(settings.number_of_iterations) * double(n_free);
+  const Call_on_unwind<decltype(write_back)> write_back_on_unwind{write_back};
   for(std::size_t pass = 0; pass < settings.number_of_iterations && !report.interrupted; ++pass)
   {
     std::size_t moved = 0, rejected = 0, visited = 0, visited_at_last_call = 0;

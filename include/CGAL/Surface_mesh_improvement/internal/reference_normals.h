@@ -54,7 +54,8 @@ using Reference_normals = Reference_normals_of<Vec3>;
 //  - otherwise each sound face keeps its own input normal (a sound face can then
 //    never turn over), and a folded or degenerate input face takes the
 //    area-weighted normal of the sound faces sharing a vertex with it, so that it
-//    reads as negative and can be untangled.
+//    reads as negative and can be untangled; with no sound face around, its own
+//    normal (of all the faces around when it has none).
 // With `lanes` 4 or 8 (see widest_fan_batch()), the first loop takes the
 // triangles of a triangle mesh that many at once: the same normals to the bit.
 template <class PolygonMesh, class Compact, class FaceIndexMap>
@@ -184,9 +185,14 @@ Reference_normals_of<Vec3f> compute_single_precision_reference_normals(const Pol
         from_all += area;
         if(sound[j]) from_sound += area;
       }
+    // With no sound face around it, nothing tells that the face is folded:
+    // on a coarse closed mesh (a tetrahedron) every face points more than 90
+    // degrees away from the sum of its neighbours, and the sum of all the faces
+    // around it pointed inwards. It keeps its own normal then; only a
+    // degenerate one takes that sum.
     Vec3 n = normalized(from_sound);
-    if(n == Vec3()) n = normalized(from_all);
     if(n == Vec3()) n = normalized(cm.vector_area_of(std::uint32_t(i)));
+    if(n == Vec3()) n = normalized(from_all);
     result.normal_of_face[i] = stored(n);
   });
   return result;

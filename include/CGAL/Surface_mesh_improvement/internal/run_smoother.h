@@ -32,6 +32,29 @@ namespace CGAL {
 namespace Surface_mesh_improvement {
 namespace internal {
 
+// Every point on a face must be finite: a NaN or an infinity went into the
+// quality kernels as a quality of 0 (its neighbours then never moved, and no
+// counter said why), and into the jet fits and the AABB trees of the bounds
+// as a crash. Refused before anything moves; isolated vertices are no part of
+// the surface and are not read. (x * 0 is 0 for a finite x and NaN otherwise,
+// with no overflow: one test a point.)
+template <class PolygonMesh, class VertexPointMap>
+void check_finite_points(const PolygonMesh& pmesh, VertexPointMap vpm)
+{
+  std::size_t i = 0;
+  for(auto v : vertices(pmesh))
+  {
+    if(halfedge(v, pmesh) != boost::graph_traits<PolygonMesh>::null_halfedge())
+    {
+      const Vec3 p = to_vec3(get(vpm, v));
+      if(!(p.x * 0 + p.y * 0 + p.z * 0 == 0))
+        throw std::invalid_argument("Surface_mesh_improvement: vertex " + std::to_string(i) +
+                                    " (in the order of vertices(pmesh)) has a coordinate that is not finite");
+    }
+    ++i;
+  }
+}
+
 // Whether `T` is a named-parameter pack. Every smoother has the overloads
 // f(vertices, pmesh, np) and f(pmesh, np); with a pack held in a non-const
 // variable, f(mesh, np) also matched the first (the mesh as the vertex range,
@@ -146,6 +169,7 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
   auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
   auto vim = CGAL::get_initialized_vertex_index_map(pmesh, np);
 
+  check_finite_points(pmesh, vpm);
   Engine_settings settings;
   const Checked_counts counts = checked_counts(np);
   settings.number_of_iterations = counts.passes;
