@@ -46,9 +46,9 @@ double triangle_signed_quality(const Point_3& p, const Point_3& q, const Point_3
  * `(d, a, b)`, `(a, b, c)`, `(b, c, d)`, `(c, d, a)`.
  *
  * The paper splits the quad into one pair of triangles; taking the triangle at
- * each of the four corners (both diagonals) gives the same value on convex
- * quads and a non-positive one on every non-convex quad, which one diagonal
- * can miss. `k = 1` for a square, tends to `0` for a degenerate quad, is
+ * each of the four corners (both diagonals) gives, on a convex quad, the
+ * smaller of the paper's values for its two diagonals, and a non-positive one
+ * on every non-convex quad, which one diagonal can miss. `k = 1` for a square, tends to `0` for a degenerate quad, is
  * negative for an inverted one.
  *
  * @param a, b, c, d the corners of the quadrilateral, in the order of its orientation
