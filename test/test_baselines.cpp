@@ -741,18 +741,9 @@ TEST(Baselines, BadCountsAreRefusedBeforeAnythingMoves)
   Mesh start;
   SMI::make_height_field_grid(8, SMI::cubic_surface_height, 0.3, 9, start);
   const auto refused = [&](const std::string& what, const auto& call) {
-    Mesh m = start;
-    try
-    {
-      call(m);
-      ADD_FAILURE() << what << ": not refused";
-    }
-    catch(const std::invalid_argument& e)
-    {
-      const std::string message = e.what();
-      const std::string name = what.substr(0, what.find('('));
-      EXPECT_NE(message.find(name), std::string::npos) << message;
-    }
+    Mesh m;
+    const std::string message = refusal_message(start, call, m);
+    EXPECT_NE(message.find(what.substr(0, what.find('('))), std::string::npos) << what << ": " << message;
     EXPECT_EQ(positions(m), positions(start)) << what;
   };
   refused("number_of_iterations(-1)", [](Mesh& m) { SMI::trapezium_drawing(m, params::number_of_iterations(-1)); });

@@ -405,12 +405,7 @@ TEST(Projection, CubicSurfaceJetIsClosestThenTangentThenPlainTD)
 TEST(Projection, JetFallsBackToPlainTDOnTinyNeighbourhoods)
 {
   Mesh input;
-  const vertex_descriptor a = input.add_vertex(Point(0, 0, 0)), b = input.add_vertex(Point(1, 0, 0)),
-                          c = input.add_vertex(Point(0, 1, 0)), d = input.add_vertex(Point(0.2, 0.3, 1));
-  input.add_face(a, c, b);
-  input.add_face(a, b, d);
-  input.add_face(b, c, d);
-  input.add_face(c, a, d);
+  add_tetrahedron(input, Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0.2, 0.3, 1));
   ASSERT_TRUE(CGAL::is_closed(input));
   const Smoothed td = smooth(input, SMI::Projection::NONE, 2);
   const Smoothed jet = smooth(input, SMI::Projection::JET, 2);

@@ -151,12 +151,7 @@ TEST(FaceQualities, RejectsAPentagonNamingIt)
 TEST(ReferenceNormals, ClosedTetrahedronIsNotInverted)
 {
   Mesh m;
-  const vertex_descriptor a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)),
-                          c = m.add_vertex(Point(0, 1, 0)), d = m.add_vertex(Point(0, 0, 1));
-  m.add_face(a, c, b);
-  m.add_face(a, b, d);
-  m.add_face(a, d, c);
-  m.add_face(b, c, d);
+  add_tetrahedron(m, Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1));
   ASSERT_TRUE(CGAL::is_closed(m));
   ASSERT_TRUE(CGAL::Polygon_mesh_processing::is_outward_oriented(m));
   const auto normals = reference_normals(m);

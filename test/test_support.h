@@ -12,10 +12,14 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -111,6 +115,37 @@ inline void perturb(Mesh& m, double amount, std::uint64_t seed)
   }
   std::size_t i = 0;
   for(auto v : vertices(m)) m.point(v) = moved[i++];
+}
+
+// A tetrahedron on the points a, b, c, d (d above the plane of a, b, c seen
+// counter-clockwise), its faces oriented outwards. Returns a, b, c, d.
+inline std::array<vertex_descriptor, 4> add_tetrahedron(Mesh& m, const Point& pa, const Point& pb, const Point& pc,
+                                                        const Point& pd)
+{
+  const vertex_descriptor a = m.add_vertex(pa), b = m.add_vertex(pb), c = m.add_vertex(pc), d = m.add_vertex(pd);
+  m.add_face(a, c, b);
+  m.add_face(a, b, d);
+  m.add_face(b, c, d);
+  m.add_face(c, a, d);
+  return {a, b, c, d};
+}
+
+// Runs `call` on a copy of `start`, left in `after`, which must throw
+// std::invalid_argument (a test failure otherwise); returns its message.
+template <class Call>
+std::string refusal_message(const Mesh& start, const Call& call, Mesh& after)
+{
+  after = start;
+  try
+  {
+    call(after);
+  }
+  catch(const std::invalid_argument& e)
+  {
+    return e.what();
+  }
+  ADD_FAILURE() << "not refused";
+  return std::string();
 }
 
 struct Recorded_decision

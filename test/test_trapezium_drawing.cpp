@@ -230,16 +230,9 @@ TEST(TrapeziumDrawing, NonFinitePointsAreRefusedBeforeAnythingMoves)
     const vertex_descriptor v(30);
     start.point(v) = Point(start.point(v).x(), bad, start.point(v).z());
     const auto refused = [&](const std::string& what, const auto& call) {
-      Mesh m = start;
-      try
-      {
-        call(m);
-        ADD_FAILURE() << what << ": not refused";
-      }
-      catch(const std::invalid_argument& e)
-      {
-        EXPECT_NE(std::string(e.what()).find("vertex 30 "), std::string::npos) << e.what();
-      }
+      Mesh m;
+      const std::string message = refusal_message(start, call, m);
+      EXPECT_NE(message.find("vertex 30 "), std::string::npos) << what << ": " << message;
       const auto p = positions(m), q = positions(start);
       ASSERT_EQ(p.size(), q.size());
       for(std::size_t i = 0; i < p.size(); ++i)
