@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -106,7 +107,7 @@ std::size_t checked_count(const Count& value, const char* name,
   {
     if constexpr(std::is_signed<Count>::value)
       if(value < 0) refuse("at least 0");
-    if(static_cast<std::make_unsigned_t<Count>>(value) > at_most) refuse(("at most " + std::to_string(at_most)).c_str());
+    if(static_cast<std::uintmax_t>(value) > at_most) refuse(("at most " + std::to_string(at_most)).c_str());
   }
   return std::size_t(value);
 }
