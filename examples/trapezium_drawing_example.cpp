@@ -89,7 +89,7 @@ int main(int argc, char* argv[])
     std::cout << report.number_of_free_vertices << " free vertices\n";
     for(std::size_t pass = 0; pass < report.number_of_passes(); ++pass)
       std::cout << "pass " << pass + 1 << ": " << report.moved_vertices_per_pass[pass] << " moved, "
-                << report.rejected_moves_per_pass[pass] << " refused by the quality check\n"; // (and by the bounds, had any been given)
+                << report.rejected_moves_per_pass[pass] << " refused by the quality check\n"; // (or a bound)
     std::cout << "signed quality before: min " << before.min << ", mean " << before.mean << ", inverted "
               << before.inverted << "\n"
               << "signed quality after:  min " << after.min << ", mean " << after.mean << ", inverted "

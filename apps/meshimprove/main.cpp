@@ -1124,7 +1124,8 @@ int run_smooth(const std::vector<std::string>& args)
   std::ostringstream os;
   os << "smooth: method " << method->name << ", " << report.number_of_passes() << " pass"
      << (report.number_of_passes() == 1 ? "" : "es")
-     << (report.number_of_free_vertices == 0 && options.iterations > 0 ? " (no free vertex)" : "") << ", " << (has_threads ? threads : 1u) << " thread"
+     << (report.number_of_free_vertices == 0 && options.iterations > 0 ? " (no free vertex)" : "") << ", "
+     << (has_threads ? threads : 1u) << " thread"
      << ((has_threads ? threads : 1u) == 1 ? "" : "s") << ", " << mesh.number_of_vertices() << " vertices ("
      << report.number_of_free_vertices << " free), " << mesh.number_of_faces() << " faces\n";
 

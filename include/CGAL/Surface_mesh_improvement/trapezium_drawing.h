@@ -49,7 +49,10 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
 #ifdef CGAL_LINKED_WITH_TBB
   parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
 #endif
-  check_finite_points(pmesh, vpm); // before the fits (run_smoother() checks again)
+  // What run_smoother() refuses, refused before the fits rather than after them
+  // (it checks again: a loop over the points, against seconds of fits).
+  check_finite_points(pmesh, vpm);
+  (void)checked_counts(np);
   // The vertices the rule will be asked about: one plane or one fit each.
   const std::vector<vertex_descriptor> prepared = projection_vertices(vertex_range, pmesh, is_constrained, vim);
 
@@ -370,7 +373,6 @@ Improvement_report trapezium_drawing(const VertexRange& vertices, PolygonMesh& p
     throw std::invalid_argument("Surface_mesh_improvement: widest_partners must be 1 or 2, not " +
                                 std::to_string(widest));
   td.widest_partners = static_cast<unsigned int>(widest);
-  (void)internal::checked_counts(np); // before the projections are prepared (run_smoother() reads them again)
   if(projection != Projection::NONE)
     return internal::trapezium_drawing_with_projection<ConcurrencyTag>(vertices, pmesh, projection, td, np);
   return internal::run_smoother<ConcurrencyTag>(vertices, pmesh, td, np, /*safety_by_default=*/true);
