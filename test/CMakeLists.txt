@@ -26,7 +26,8 @@ add_executable(smi_tests
   test_engine_options.cpp
   test_projection.cpp
   test_properties.cpp
-  test_quality_variants.cpp)
+  test_quality_variants.cpp
+  test_named_parameters.cpp)
 target_link_libraries(smi_tests PRIVATE CGAL::Surface_mesh_improvement GTest::gtest_main)
 # Compiled as two unity sources of six test files each: the CGAL headers are
 # parsed twice instead of eleven times, one source per core of the CI machine

@@ -453,7 +453,90 @@ TEST(Projection, JetFallsBackToPlainTDOnTinyNeighbourhoods)
   const Smoothed td = smooth(input, SMI::Projection::NONE, 2);
   const Smoothed jet = smooth(input, SMI::Projection::JET, 2);
   EXPECT_EQ(jet.report.number_of_projection_fallbacks, 4u); // 2-rings of 4 points, a quadric needs 6
+  EXPECT_EQ(jet.report.number_of_unprojected_vertices, 4u);
   EXPECT_EQ(positions(jet.mesh), positions(td.mesh));
+}
+
+namespace {
+
+// A 3 x 3 grid of vertices at (x, y, z(x, y)), x and y in {0, 1, 2}, the
+// centre's x moved by 0.2 so that TD moves it; quads, or triangles when
+// `triangles`. Only the centre is free.
+template <class Height>
+Mesh three_by_three(const Height& z, bool triangles)
+{
+  Mesh m;
+  std::vector<vertex_descriptor> v;
+  for(int j = 0; j < 3; ++j)
+    for(int i = 0; i < 3; ++i)
+    {
+      const double x = i + (i == 1 && j == 1 ? 0.2 : 0.0), y = j;
+      v.push_back(m.add_vertex(z(x, y)));
+    }
+  for(int j = 0; j < 2; ++j)
+    for(int i = 0; i < 2; ++i)
+    {
+      const vertex_descriptor a = v[j * 3 + i], b = v[j * 3 + i + 1], c = v[(j + 1) * 3 + i + 1], d = v[(j + 1) * 3 + i];
+      if(triangles)
+      {
+        m.add_face(a, b, c);
+        m.add_face(a, c, d);
+      }
+      else
+        m.add_face(a, b, c, d);
+    }
+  return m;
+}
+
+} // namespace
+
+// The two counts of the report: a jet of degree 2 instead of 3 is a fallback
+// but still a projection; no surface at all (no jet, or no tangent plane) is
+// both a fallback and an unprojected vertex.
+TEST(Projection, FallbacksAndUnprojectedVerticesAreCountedApart)
+{
+  const auto paraboloid = [](double x, double y) { return Point(x, y, 0.1 * x * x + 0.05 * y * y); };
+  // Every face flat in the line y = z = 0: no face has an area.
+  const auto line = [](double x, double y) { return Point(x + 0.3 * y, 0, 0); };
+  const auto jet = [](Mesh& m) {
+    return SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(2));
+  };
+  for(const bool triangles : {false, true})
+  {
+    // The centre's 2-ring is the 9 vertices: enough for a quadric, not for a
+    // cubic (10). The centre moves onto the quadric fitted to them (in the
+    // fit's own frame, so not the paraboloid exactly): 5.5 times closer to
+    // the paraboloid than TD's own candidate, when this was written.
+    Mesh m = three_by_three(paraboloid, triangles), plain = m;
+    const SMI::Improvement_report r = jet(m);
+    EXPECT_EQ(r.number_of_projection_fallbacks, 1u) << "triangles " << triangles;
+    EXPECT_EQ(r.number_of_unprojected_vertices, 0u) << "triangles " << triangles;
+    ASSERT_GT(r.number_of_moves(), 0u);
+    SMI::trapezium_drawing(plain, params::number_of_iterations(2));
+    const auto off_paraboloid = [&](const Mesh& mesh) {
+      const Point c = mesh.point(vertex_descriptor(4));
+      return std::abs(c.z() - paraboloid(c.x(), c.y()).z());
+    };
+    EXPECT_LT(off_paraboloid(m), off_paraboloid(plain) / 3) << "triangles " << triangles;
+
+    Mesh flat_line = three_by_three(line, triangles);
+    const SMI::Improvement_report rl = jet(flat_line);
+    EXPECT_EQ(rl.number_of_projection_fallbacks, 1u);
+    EXPECT_EQ(rl.number_of_unprojected_vertices, 1u);
+
+    Mesh tangent_line = three_by_three(line, triangles);
+    const SMI::Improvement_report rt = SMI::trapezium_drawing(
+      tangent_line, SMI::parameters::projection(SMI::Projection::TANGENT_PLANE).number_of_iterations(2));
+    EXPECT_EQ(rt.number_of_projection_fallbacks, 1u);
+    EXPECT_EQ(rt.number_of_unprojected_vertices, 1u);
+
+    // A plane: no fit is needed, nothing falls back.
+    Mesh plane = three_by_three([](double x, double y) { return Point(x, y, 0); }, triangles);
+    const SMI::Improvement_report rp = jet(plane);
+    EXPECT_EQ(rp.number_of_projection_fallbacks, 0u);
+    EXPECT_EQ(rp.number_of_unprojected_vertices, 0u);
+    EXPECT_GT(rp.number_of_moves(), 0u);
+  }
 }
 
 #ifdef CGAL_LINKED_WITH_TBB

@@ -156,6 +156,8 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamDescription{an instance of a geometric traits class}
  *     \cgalParamType{a model of `Kernel` whose `FT` converts to `double` with `CGAL::to_double()`}
  *     \cgalParamDefault{a \cgal Kernel deduced from the `Point_3` type, using `CGAL::Kernel_traits`}
+ *     \cgalParamExtra{The smoother computes in `double`; the new point of every vertex it moves is built with
+ *                     the traits' `Construct_point_3` from three `FT(double)`.}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_is_constrained_map}
  *     \cgalParamDescription{a property map telling which vertices must not move}

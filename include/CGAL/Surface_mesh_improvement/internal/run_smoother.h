@@ -147,6 +147,25 @@ Checked_counts checked_counts(const NamedParameters& np)
 // Reads the named parameters every smoother shares and runs `rule` in the
 // engine. `safety_by_default` is the default of `use_safety_constraints`:
 // true for the quality-checked smoothers, false for the plain baselines.
+// A point map that reads and writes through `base`. Given to the engine in
+// place of a Surface_mesh's own point map when the caller chose a `geom_traits`
+// other than the kernel of the points: the engine then works on a copy of the
+// points and writes the moved ones back with `put()`, each built by the
+// caller's `Construct_point_3`, rather than setting the mesh's doubles in
+// place (see Working_points).
+template <class Base>
+struct Point_map_through_traits
+{
+  using key_type = typename boost::property_traits<Base>::key_type;
+  using value_type = typename boost::property_traits<Base>::value_type;
+  using reference = value_type;
+  using category = boost::read_write_property_map_tag;
+  Base base;
+
+  friend value_type get(const Point_map_through_traits& m, const key_type& k) { return get(m.base, k); }
+  friend void put(const Point_map_through_traits& m, const key_type& k, const value_type& p) { put(m.base, k, p); }
+};
+
 // `ConcurrencyTag` follows CGAL: `Parallel_tag` (or `Parallel_if_available_tag`
 // when TBB is linked) runs the tiles of each round on all TBB threads, with the same
 // result as `Sequential_tag`.
@@ -201,7 +220,13 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
   settings.centroid_fallback = choose_parameter(get_parameter(np, smi_np::centroid_fallback_t()), false);
   settings.step_extensions = counts.step_extensions;
 
-  return move_nodes(vertex_range, pmesh, vpm, is_constrained, is_feature, vim, fim, gt, rule, settings);
+  using Kernel_of_the_points =
+    typename GetGeomTraits<PolygonMesh, parameters::Default_named_parameters, NamedParameters>::type;
+  if constexpr(std::is_same<GeomTraits, Kernel_of_the_points>::value)
+    return move_nodes(vertex_range, pmesh, vpm, is_constrained, is_feature, vim, fim, gt, rule, settings);
+  else
+    return move_nodes(vertex_range, pmesh, Point_map_through_traits<decltype(vpm)>{vpm}, is_constrained, is_feature,
+                      vim, fim, gt, rule, settings);
 }
 
 } // namespace internal
