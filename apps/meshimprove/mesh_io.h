@@ -511,7 +511,13 @@ inline void check_output_location(const std::string& path)
   fs::path dir = fs::path(path).parent_path();
   if(dir.empty()) dir = ".";
   if(!fs::is_directory(dir, ec))
-    throw Cli_error(exit_cannot_write, in_quotes(path) + ": the directory " + in_quotes(dir.string()) + " does not exist");
+  {
+    std::error_code ec_exists;
+    const bool exists = fs::exists(dir, ec_exists);
+    throw Cli_error(exit_cannot_write, in_quotes(path) + (exists ? ": " + in_quotes(dir.string()) + " is not a directory"
+                                                                 : ": the directory " + in_quotes(dir.string()) +
+                                                                     " does not exist"));
+  }
   if(fs::is_directory(path, ec)) throw Cli_error(exit_cannot_write, in_quotes(path) + ": is a directory");
   // OUT is renamed onto: a FIFO or a device there (or a link to one) would be
   // replaced by a plain file, and never see the mesh.

@@ -1559,6 +1559,8 @@ TEST_F(Cli, ErrorMessagesSayWhatIsWrong)
         {"--widest-partners 3", {"'--widest-partners'", "[1, 2]", "'3'"}},
         {"--step-halvings 65", {"'--step-halvings'", "[0, 64]", "'65'"}},
         {"--max-deviation -1", {"'--max-deviation'", ">= 0", "'-1'"}},
+        {"--max-deviation 1e-400", {"'--max-deviation'", "'1e-400'", "beyond the range of a double"}},
+        {"--max-deviation 1e400", {"'--max-deviation'", "'1e400'", "beyond the range of a double"}},
         {"--max-normal-change 181", {"'--max-normal-change'", "[0, 180]", "'181'"}},
         {"--min-gain 3", {"'--min-gain'", "[0, 2]", "'3'"}},
         {"--sharp-angle 0", {"'--sharp-angle'", "(0, 180]", "'0'"}},
@@ -1567,6 +1569,12 @@ TEST_F(Cli, ErrorMessagesSayWhatIsWrong)
     const std::string err = meshimprove("smooth " + args + io).err;
     for(const std::string& word : words) EXPECT_NE(err.find(word), std::string::npos) << args << ": " << err;
   }
+  // OUT under a path that is a file, not a directory; OUT under no directory at all.
+  EXPECT_NE(meshimprove("smooth " + q(file("good.off")) + " " + q(file("good.off") / "out.off")).err.find(
+              "'" + file("good.off").string() + "' is not a directory"),
+            std::string::npos);
+  EXPECT_NE(meshimprove("smooth " + q(file("good.off")) + " " + q(file("none") / "out.off")).err.find("does not exist"),
+            std::string::npos);
   // An option given without its value takes the next argument: the message says which.
   const Result taken = meshimprove("smooth --iterations" + io);
   EXPECT_EQ(taken.exit_code, 1);
