@@ -442,6 +442,59 @@ TEST(Baselines, AngleBasedRefusesQuadsBeforeMovingAnything)
   EXPECT_NO_THROW(SMI::angle_based_smoothing(t));
 }
 
+// A quad whose corners all stay (the corners of a feature curve around it)
+// is in no star the rule is asked about: it is not refused, and the vertices
+// around it move.
+TEST(Baselines, AngleBasedAcceptsAQuadAroundNoVertexItMoves)
+{
+  // 6 x 6 vertices, 5 x 5 cells; the middle cell is a quad, the others two triangles each.
+  Mesh m;
+  std::vector<vertex_descriptor> v;
+  SMI::Portable_random random(3);
+  for(int j = 0; j < 6; ++j)
+    for(int i = 0; i < 6; ++i)
+    {
+      const bool interior = i > 0 && i < 5 && j > 0 && j < 5;
+      const bool quad_corner = (i == 2 || i == 3) && (j == 2 || j == 3);
+      const double dx = interior && !quad_corner ? 0.25 * random.uniform(-1, 1) : 0.0;
+      const double dy = interior && !quad_corner ? 0.25 * random.uniform(-1, 1) : 0.0;
+      v.push_back(m.add_vertex(Point(i + dx, j + dy, 0)));
+    }
+  face_descriptor quad;
+  for(int j = 0; j < 5; ++j)
+    for(int i = 0; i < 5; ++i)
+    {
+      const vertex_descriptor a = v[j * 6 + i], b = v[j * 6 + i + 1], c = v[(j + 1) * 6 + i + 1], d = v[(j + 1) * 6 + i];
+      if(i == 2 && j == 2)
+        quad = m.add_face(a, b, c, d);
+      else
+      {
+        ASSERT_NE(m.add_face(a, b, c), Mesh::null_face());
+        ASSERT_NE(m.add_face(a, c, d), Mesh::null_face());
+      }
+    }
+  ASSERT_NE(quad, Mesh::null_face());
+  auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  for(auto h : CGAL::halfedges_around_face(halfedge(quad, m), m)) feature[edge(h, m)] = true;
+  const auto before = positions(m);
+  for(const bool weighted : {false, true})
+  {
+    Mesh copy = m;
+    auto copy_feature = copy.property_map<Mesh::Edge_index, bool>("e:feature").first;
+    const auto np = params::number_of_iterations(2).edge_is_constrained_map(copy_feature);
+    SMI::Improvement_report r;
+    ASSERT_NO_THROW(r = weighted ? SMI::weighted_angle_based_smoothing(copy, np) : SMI::angle_based_smoothing(copy, np))
+      << "weighted " << weighted;
+    EXPECT_GT(r.number_of_moves(), 0u) << "weighted " << weighted;
+    for(auto h : CGAL::halfedges_around_face(halfedge(quad, copy), copy))
+      EXPECT_EQ(copy.point(target(h, copy)), before[target(h, copy).idx()]) << "weighted " << weighted;
+  }
+  // Without the feature curve the quad's corners move with the rule: refused.
+  Mesh plain = m;
+  EXPECT_THROW(SMI::angle_based_smoothing(plain), std::invalid_argument);
+  EXPECT_EQ(positions(plain), before);
+}
+
 // ---------------------------------------------------------------------- BDS
 
 // Also with the options under which the engine tries positions other than the

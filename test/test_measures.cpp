@@ -178,6 +178,12 @@ TEST(Measures, AnalyticCubicSurface)
   for(auto v : vertices(m)) mean_abs_h += std::abs(cubic.mean_curvature(m.point(v).x(), m.point(v).y()));
   mean_abs_h /= double(num_vertices(m));
   EXPECT_LT(c.mean_curvature.mean, 0.5 * mean_abs_h);
+  // An isolated vertex off the surface is no part of the mesh's surface: E does not see it.
+  Mesh with_isolated = m;
+  with_isolated.add_vertex(Point(0, 0, 100));
+  const SMI::Height_field_comparison ci = SMI::compare_with_height_field(with_isolated, cubic);
+  EXPECT_EQ(ci.deviation.max, c.deviation.max);
+  EXPECT_EQ(ci.deviation.mean, c.deviation.mean);
 }
 
 TEST(Measures, HistogramBinEdgesAndIsolatedVertices)

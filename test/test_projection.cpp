@@ -455,6 +455,15 @@ TEST(Projection, JetFallsBackToPlainTDOnTinyNeighbourhoods)
   EXPECT_EQ(jet.report.number_of_projection_fallbacks, 4u); // 2-rings of 4 points, a quadric needs 6
   EXPECT_EQ(jet.report.number_of_unprojected_vertices, 4u);
   EXPECT_EQ(positions(jet.mesh), positions(td.mesh));
+  // With every edge a feature edge no vertex moves on the surface: none is
+  // fitted, none counts as fallen back.
+  Mesh featured = input;
+  auto feature = featured.add_property_map<Mesh::Edge_index, bool>("e:feature", true).first;
+  const SMI::Improvement_report r = SMI::trapezium_drawing(
+    featured, SMI::parameters::projection(SMI::Projection::JET).number_of_iterations(2).edge_is_constrained_map(feature));
+  EXPECT_EQ(r.number_of_free_vertices, 0u);
+  EXPECT_EQ(r.number_of_projection_fallbacks, 0u);
+  EXPECT_EQ(r.number_of_unprojected_vertices, 0u);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/Surface_mesh_improvement/back_to_discrete_surface_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/generators.h>
 #include <CGAL/Surface_mesh_improvement/laplacian_smoothing.h>
 #include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
@@ -291,6 +292,8 @@ TEST(TrapeziumDrawing, NonFinitePointsAreRefusedBeforeAnythingMoves)
     refused("td, jet", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::JET)); });
     refused("td, bound", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::maximum_relative_deviation(0.01)); });
     refused("laplacian", [](Mesh& m) { SMI::laplacian_smoothing(m); });
+    // BDS builds a copy and a tree of the input first: the refusal comes before them.
+    refused("bds", [](Mesh& m) { SMI::back_to_discrete_surface_smoothing(m); });
   }
   // An isolated vertex is no part of the surface: its coordinates are not read.
   Mesh m;

@@ -53,9 +53,11 @@ namespace Surface_mesh_improvement {
  * and within a tile class after class of vertices sharing no face, each class
  * in the order the tile grew (\ref SMI_Order), with the same result whatever
  * the concurrency tag (the tree is built before the first move and only read
- * afterwards). Border, isolated and constrained vertices never move; the
- * connectivity is never changed. The tangent-plane construction is carried out in double precision;
- * the closest-point query uses the kernel of the mesh.
+ * afterwards). Isolated and constrained vertices never move, nor do border
+ * vertices unless `slide_border` is `true`; the connectivity is never changed.
+ * The tangent-plane construction is carried out in double precision; the
+ * closest-point query uses the kernel type of `geom_traits` (an object of it
+ * made by the AABB tree's traits; the object passed is not used there).
  *
  * Defined for triangle and quadrilateral meshes, and mixed ones (the faces
  * the quality check is defined for). With the check off, faces of any degree
@@ -86,7 +88,8 @@ namespace Surface_mesh_improvement {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_is_constrained_map}
  *     \cgalParamDescription{the vertices that must not move, as for `trapezium_drawing()`}
- *     \cgalParamDefault{a constant map returning `false`: only border vertices are fixed}
+ *     \cgalParamDefault{a constant map returning `false`: no vertex is constrained (border vertices and the
+ *                     ends and corners of feature curves stay all the same, see \ref SMI_Free)}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{callback}
  *     \cgalParamDescription{progress report and stop request, as for `trapezium_drawing()`}
@@ -104,7 +107,9 @@ namespace Surface_mesh_improvement {
  *     \cgalParamDescription{whether a move is kept only when it improves the local signed quality}
  *     \cgalParamType{Boolean}
  *     \cgalParamDefault{`true`}
- *     \cgalParamExtra{Without it every candidate is taken (still on the input surface) and faces can be inverted.}
+ *     \cgalParamExtra{Without it every candidate is taken (still on the input surface) unless a bound refuses it
+ *                   (the bounds below apply either way, `maximum_crease_change` by default as soon as a feature
+ *                   edge lies between two faces), and faces can be inverted.}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map}
  *     \cgalParamDescription{the feature edges, as for `trapezium_drawing()`: a vertex on exactly two of them slides
@@ -129,14 +134,15 @@ namespace Surface_mesh_improvement {
  *          vertices moved and those left in place because every position tried was
  *          refused (by the quality check or a bound).
  *
- * @throws std::invalid_argument when the quality check is on and a face around a
- *         free vertex is neither a triangle nor a quadrilateral; the mesh is then
+ * @throws std::invalid_argument when the quality check is on, `number_of_iterations` is not 0 and a face
+ *         around a free vertex is neither a triangle nor a quadrilateral; the mesh is then
  *         left untouched.
  *         The same, naming the parameter, when `number_of_iterations`, `step_halvings` or
  *         `step_extensions` is negative or not a whole number, or one of the last two is above 64.
  *         The same when a vertex on a face has a coordinate that is not finite (NaN or infinite).
  *
  * @pre `pmesh` is a valid face graph.
+ * @pre Its edge lengths lie between about `1e-75` and `1e75`, as for `trapezium_drawing()`.
  */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename VertexRange, typename PolygonMesh,
           typename CGAL_NP_TEMPLATE_PARAMETERS CGAL_SMI_NOT_A_PACK(PolygonMesh)>
@@ -147,6 +153,9 @@ Improvement_report back_to_discrete_surface_smoothing(const VertexRange& vertice
   using parameters::get_parameter;
   using GeomTraits = typename GetGeomTraits<PolygonMesh, CGAL_NP_CLASS>::type;
   auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(vertex_point, pmesh));
+  // Before the copy and its tree: a NaN there trips CGAL's assertions rather
+  // than the refusal run_smoother() makes.
+  internal::check_finite_points(pmesh, vpm);
   internal::Back_to_discrete_surface_rule<GeomTraits> rule(pmesh, vpm);
   return internal::run_smoother<ConcurrencyTag>(vertices, pmesh, rule, np, /*safety_by_default=*/true);
 }

@@ -97,7 +97,7 @@ enum class Grid_cells
 
 /*!
  * \ingroup PkgSurfaceMeshImprovementGenerators
- * fills the empty mesh `pmesh` with an `n x n` grid of the square `[-1, 1]^2`
+ * adds to `pmesh` (normally empty) an `n x n` grid of the square `[-1, 1]^2`
  * lifted onto the height field `z = height(x, y)`. Every interior grid vertex
  * is first moved in the plane by a uniform random offset of up to `jitter`
  * times the grid step in x and in y (the border stays straight), then lifted,
@@ -109,6 +109,9 @@ enum class Grid_cells
  * values fold some of them.
  *
  * @tparam PolygonMesh a model of `MutableFaceGraph` with an internal point property map
+ *
+ * @throws std::invalid_argument when `n` is 0
+ * @throws std::logic_error when `pmesh` refuses a face (it can when `pmesh` was not empty)
  */
 template <typename PolygonMesh>
 void make_height_field_grid(std::size_t n, const std::function<double(double, double)>& height, double jitter,
@@ -144,12 +147,14 @@ inline double cubic_surface_height(double x, double y) { return 4.0 * x * x * x 
 
 /*!
  * \ingroup PkgSurfaceMeshImprovementGenerators
- * fills the empty mesh `pmesh` with a closed triangle mesh of the sphere of
+ * adds to `pmesh` (normally empty) a closed triangle mesh of the sphere of
  * radius `radius` centred at the origin: an icosahedron split `levels` times
  * (each triangle into four, new points pushed onto the sphere), then every
- * vertex moved tangentially by a random offset of up to `jitter` times the
- * mean edge length and put back on the sphere. All vertices lie on the sphere
- * to rounding; faces are oriented outwards as in the unjittered mesh (a large
+ * vertex moved tangentially and put back on the sphere. The move is the
+ * tangential part of a random vector uniform in `[-1, 1]^3`, times `jitter`
+ * times `1.1 / 2^levels` (about the mean edge length at radius 1), so its
+ * length is at most `sqrt(3)` times `jitter` times that. All vertices lie on
+ * the sphere to rounding; faces are oriented outwards as in the unjittered mesh (a large
  * jitter can fold some of them). The mesh is closed. `levels = 3` gives 642 vertices.
  */
 template <typename PolygonMesh>

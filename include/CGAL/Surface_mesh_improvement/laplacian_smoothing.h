@@ -28,8 +28,9 @@ namespace Surface_mesh_improvement {
  * `use_safety_constraints` defaulting to `false`: without the check,
  * `acceptance_rule`, `step_extensions`, `centroid_fallback` and
  * `minimum_quality_gain` have no effect, while the bounds still apply.
- * Visiting order (\ref SMI_Order), concurrency and report are those of
- * `trapezium_drawing()`.
+ * Visiting order (\ref SMI_Order), concurrency, report, exceptions and
+ * preconditions are those of `trapezium_drawing()` (the face-degree one with
+ * the check on only).
  */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename VertexRange, typename PolygonMesh,
           typename CGAL_NP_TEMPLATE_PARAMETERS CGAL_SMI_NOT_A_PACK(PolygonMesh)>

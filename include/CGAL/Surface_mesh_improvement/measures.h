@@ -393,7 +393,7 @@ struct Height_field_comparison
 
 /*!
  * \ingroup PkgSurfaceMeshImprovementMeasures
- * compares the vertices of `pmesh` with the height field `surface`: distance to
+ * compares the vertices of `pmesh` (those on a face) with the height field `surface`: distance to
  * the surface (`E` of the paper), and the discrete normals and curvatures of
  * `shape_change()` against the analytic ones at the closest point of the surface.
  * The mesh must be oriented counter-clockwise seen from `+z`.
@@ -419,6 +419,12 @@ Height_field_comparison compare_with_height_field(const PolygonMesh& pmesh, cons
   std::size_t n_e = 0, n_normal = 0, n_gauss = 0, n_mean = 0, i = 0;
   for(auto v : vertices(pmesh))
   {
+    // An isolated vertex is no part of the surface (as in shape_change()).
+    if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge())
+    {
+      ++i;
+      continue;
+    }
     const internal::Vec3 p = internal::to_vec3(get(vpm, v));
     const auto foot = surface.closest_foot(p.x, p.y, p.z);
     const internal::Vec3 q(foot[0], foot[1], surface.f(foot[0], foot[1]));

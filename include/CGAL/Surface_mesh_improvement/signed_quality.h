@@ -22,7 +22,8 @@ namespace Surface_mesh_improvement {
  * (Section 2.1), `k = 4 sqrt(3) A / (l1^2 + l2^2 + l3^2)`, where `A` is the area
  * of the triangle signed along `reference_normal`: `k = 1` for an equilateral
  * triangle, `0` for a degenerate one, `k < 0` when `(p, q, r)` turns clockwise
- * seen from the tip of `reference_normal`. Always in `[-1, 1]`.
+ * seen from the tip of `reference_normal`. In `[-1, 1]`, to rounding (an
+ * equilateral triangle may give `1` plus a few units in the last place).
  *
  * @tparam Point_3 a point type of a \cgal kernel
  * @tparam Vector_3 a vector type of a \cgal kernel

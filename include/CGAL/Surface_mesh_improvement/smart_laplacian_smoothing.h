@@ -41,8 +41,10 @@ namespace Surface_mesh_improvement {
  * and within a tile class after class of vertices sharing no face, each class
  * in the order the tile grew (\ref SMI_Order), with the same result whatever
  * the concurrency tag.
- * Border, isolated and constrained vertices never move; the connectivity is
- * never changed; computations are carried out in double precision.
+ * Border vertices (unless `slide_border`), isolated vertices, constrained
+ * vertices and the ends, junctions and corners of feature curves never move
+ * (\ref SMI_Free); the connectivity is never changed; computations are carried
+ * out in double precision.
  *
  * Defined for meshes whose faces around the free vertices are triangles or
  * quadrilaterals (the faces the signed quality is defined for); on a
@@ -73,7 +75,8 @@ namespace Surface_mesh_improvement {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_is_constrained_map}
  *     \cgalParamDescription{the vertices that must not move, as for `trapezium_drawing()`}
- *     \cgalParamDefault{a constant map returning `false`: only border vertices are fixed}
+ *     \cgalParamDefault{a constant map returning `false`: no vertex is constrained (border vertices and the
+ *                     ends and corners of feature curves stay all the same, see \ref SMI_Free)}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{callback}
  *     \cgalParamDescription{progress report and stop request, as for `trapezium_drawing()`}
@@ -116,14 +119,15 @@ namespace Surface_mesh_improvement {
  *          vertices moved and those left in place because every position tried was
  *          refused (by the quality check or a bound).
  *
- * @throws std::invalid_argument when the quality check is on and a face around a
- *         free vertex is neither a triangle nor a quadrilateral; the mesh is then
+ * @throws std::invalid_argument when the quality check is on, `number_of_iterations` is not 0 and a face
+ *         around a free vertex is neither a triangle nor a quadrilateral; the mesh is then
  *         left untouched.
  *         The same, naming the parameter, when `number_of_iterations`, `step_halvings` or
  *         `step_extensions` is negative or not a whole number, or one of the last two is above 64.
  *         The same when a vertex on a face has a coordinate that is not finite (NaN or infinite).
  *
  * @pre `pmesh` is a valid face graph.
+ * @pre Its edge lengths lie between about `1e-75` and `1e75`, as for `trapezium_drawing()`.
  */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename VertexRange, typename PolygonMesh,
           typename CGAL_NP_TEMPLATE_PARAMETERS CGAL_SMI_NOT_A_PACK(PolygonMesh)>

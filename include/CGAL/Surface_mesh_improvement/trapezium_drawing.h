@@ -54,7 +54,11 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
   check_finite_points(pmesh, vpm);
   (void)checked_counts(np);
   // The vertices the rule will be asked about: one plane or one fit each.
-  const std::vector<vertex_descriptor> prepared = projection_vertices(vertex_range, pmesh, is_constrained, vim);
+  using edge_descriptor = typename boost::graph_traits<PolygonMesh>::edge_descriptor;
+  auto is_feature = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
+                                     Constant_property_map<edge_descriptor, bool>(false));
+  const std::vector<vertex_descriptor> prepared =
+    projection_vertices(vertex_range, pmesh, is_constrained, is_feature, vim);
 
   Improvement_report report;
   if(projection == Projection::TANGENT_PLANE)
@@ -154,7 +158,8 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *   \cgalParamNEnd
  *   \cgalParamNBegin{geom_traits}
  *     \cgalParamDescription{an instance of a geometric traits class}
- *     \cgalParamType{a model of `Kernel` whose `FT` converts to `double` with `CGAL::to_double()`}
+ *     \cgalParamType{a model of `Kernel` whose `Point_3` is the value type of the vertex point map and whose `FT`
+ *                    converts to and from `double` (`CGAL::to_double()`, `FT(double)`)}
  *     \cgalParamDefault{a \cgal Kernel deduced from the `Point_3` type, using `CGAL::Kernel_traits`}
  *     \cgalParamExtra{The smoother computes in `double`; the new point of every vertex it moves is built with
  *                     the traits' `Construct_point_3` from three `FT(double)`.}
@@ -163,13 +168,16 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamDescription{a property map telling which vertices must not move}
  *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
  *                    as key type and `bool` as value type}
- *     \cgalParamDefault{a constant map returning `false`: only border vertices are fixed}
+ *     \cgalParamDefault{a constant map returning `false`: no vertex is constrained (border vertices and the
+ *                     ends and corners of feature curves stay all the same, see \ref SMI_Free)}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{use_safety_constraints}
  *     \cgalParamDescription{whether a move is kept only when it improves the local signed quality (the paper's quality check)}
  *     \cgalParamType{Boolean}
  *     \cgalParamDefault{`true`}
- *     \cgalParamExtra{Without it every candidate is taken and faces can be inverted.}
+ *     \cgalParamExtra{Without it every candidate is taken unless a bound refuses it (the bounds below apply
+ *                   either way, `maximum_crease_change` by default as soon as a feature edge lies between two
+ *                   faces), and faces can be inverted.}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map}
  *     \cgalParamDescription{a property map marking feature edges: a vertex on exactly two of them slides along the
@@ -327,12 +335,13 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *     \cgalParamType{an instance of `std::function<bool(double)>`}
  *     \cgalParamDefault{unused}
  *     \cgalParamExtra{It is called with the share of the work done, in `[0, 1]`, after every 16384 vertices
- *                     and after every pass. If it returns `false`, the smoother stops; the moves already made stay.}
+ *                     and after every pass, but for a pass after which `minimum_quality_gain` stops the smoother.
+ *                     If it returns `false`, the smoother stops; the moves already made stay.}
  *     \cgalParamExtra{At the end of a pass the mesh holds the positions of that pass, so the callback may
  *                     read it (without modifying it). Calls within a pass see the mesh as of the last pass end,
  *                     or, where the points are worked on in place (a `Surface_mesh` of `double` points, with
- *                     a point property of the mesh and its own vertex indices), with the moves of the pass so
- *                     far. An exception thrown by the
+ *                     a point property of the mesh, its own vertex indices and the points' own kernel as
+ *                     `geom_traits`), with the moves of the pass so far. An exception thrown by the
  *                     callback reaches the caller; the mesh then holds the moves made before it, for any
  *                     point map.}
  *   \cgalParamNEnd
@@ -355,8 +364,8 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *          refused (by the quality check or a bound), and with a `projection` the
  *          number of vertices whose projection fell back.
  *
- * @throws std::invalid_argument when the quality check is on and a face around a
- *         free vertex is neither a triangle nor a quadrilateral, or when `projection` is
+ * @throws std::invalid_argument when the quality check is on, `number_of_iterations` is not 0 and a face
+ *         around a free vertex is neither a triangle nor a quadrilateral, or when `projection` is
  *         `Projection::JET` without Eigen, when `centroid_blend` is outside [0, 1] or `widest_partners` is not 1 or 2,
  *         or when `number_of_iterations`, `step_halvings` or `step_extensions` is negative or not a
  *         whole number, or `step_halvings` or `step_extensions` is above 64, or when a vertex on a face has a coordinate

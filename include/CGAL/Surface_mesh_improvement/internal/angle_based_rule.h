@@ -104,10 +104,11 @@ struct Angle_based_rule
   }
 };
 
-// Throws std::invalid_argument naming the first face around a free vertex of
-// `vertex_range` (not isolated, not on the border, not constrained in `np`)
-// that is not a triangle: the angle-based rules are defined on triangle stars
-// only. Called before the engine runs, so the mesh is left untouched.
+// Throws std::invalid_argument naming the first face around a vertex of
+// `vertex_range` that the rule moves (moved_by_the_rule(), with the constraints
+// of `np`) that is not a triangle: the angle-based rules are defined on
+// triangle stars only. Called before the engine runs, so the mesh is left
+// untouched.
 template <class VertexRange, class PolygonMesh, class NamedParameters>
 void check_triangle_stars(const VertexRange& vertex_range, PolygonMesh& pmesh, const NamedParameters& np,
                           const char* method)
@@ -118,10 +119,12 @@ void check_triangle_stars(const VertexRange& vertex_range, PolygonMesh& pmesh, c
   using vertex_descriptor = typename GT::vertex_descriptor;
   auto is_constrained = choose_parameter(get_parameter(np, internal_np::vertex_is_constrained),
                                          Constant_property_map<vertex_descriptor, bool>(false));
+  auto is_feature = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
+                                     Constant_property_map<typename GT::edge_descriptor, bool>(false));
   auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
   for(vertex_descriptor v : vertex_range)
   {
-    if(halfedge(v, pmesh) == GT::null_halfedge() || get(is_constrained, v) || CGAL::is_border(v, pmesh)) continue;
+    if(!moved_by_the_rule(v, pmesh, is_constrained, is_feature)) continue;
     for(auto f : CGAL::faces_around_target(halfedge(v, pmesh), pmesh))
     {
       const std::size_t d = CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh).size();

@@ -23,6 +23,24 @@ namespace internal {
 
 using Corner_list = boost::container::small_vector<Vec3, 4>;
 
+// Whether the engine moves `v` with the smoother's position rule: `v` is on a
+// face, not constrained, not on the border, and on no feature edge. (A vertex
+// on feature edges slides along its curve, or stays; a border vertex stays or
+// slides along the border: neither asks the rule. See move_nodes().) The
+// checks and preparations a rule needs before the engine runs, the triangle
+// stars of the angle-based rules and the fits of the projections, are made
+// for these vertices only.
+template <class PolygonMesh, class VertexConstraintMap, class EdgeConstraintMap>
+bool moved_by_the_rule(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pmesh,
+                       VertexConstraintMap is_constrained, EdgeConstraintMap is_feature)
+{
+  if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge()) return false;
+  if(get(is_constrained, v) || CGAL::is_border(v, pmesh)) return false;
+  for(auto h : CGAL::halfedges_around_target(halfedge(v, pmesh), pmesh))
+    if(get(is_feature, edge(h, pmesh))) return false;
+  return true;
+}
+
 // Read access to the geometry of a face graph in double precision, the one
 // place where the algorithms touch the point map.
 template <class PolygonMesh, class VertexPointMap>

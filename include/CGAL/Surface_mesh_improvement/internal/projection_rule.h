@@ -85,20 +85,20 @@ constexpr unsigned int jet_projection_degree = 3;
 // Number of points a jet of degree `d` needs: its (d + 1)(d + 2) / 2 coefficients.
 constexpr std::size_t jet_points_needed(unsigned int d) { return std::size_t(d + 1) * (d + 2) / 2; }
 
-// The vertices the engine moves with a position rule: those of the range that
-// are neither isolated, nor constrained, nor on the border, each once.
-template <class VertexRange, class PolygonMesh, class VertexConstraintMap, class VertexIndexMap>
+// The vertices the engine moves with a position rule (see moved_by_the_rule()),
+// those of the range each once.
+template <class VertexRange, class PolygonMesh, class VertexConstraintMap, class EdgeConstraintMap,
+          class VertexIndexMap>
 std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>
 projection_vertices(const VertexRange& vertex_range, const PolygonMesh& pmesh, VertexConstraintMap is_constrained,
-                    VertexIndexMap vim)
+                    EdgeConstraintMap is_feature, VertexIndexMap vim)
 {
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
   std::vector<char> seen(index_bound(vertices(pmesh), vim), 0);
   std::vector<vertex_descriptor> result;
   for(vertex_descriptor v : vertex_range)
   {
-    if(halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
-    if(get(is_constrained, v) || CGAL::is_border(v, pmesh)) continue;
+    if(!moved_by_the_rule(v, pmesh, is_constrained, is_feature)) continue;
     char& s = seen[get(vim, v)];
     if(s) continue;
     s = 1;
