@@ -220,6 +220,10 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
   settings.centroid_fallback = choose_parameter(get_parameter(np, smi_np::centroid_fallback_t()), false);
   settings.step_extensions = counts.step_extensions;
 
+  static_assert(std::is_convertible<typename GeomTraits::Point_3,
+                                    typename boost::property_traits<decltype(vpm)>::value_type>::value,
+                "Surface_mesh_improvement: the Point_3 of geom_traits must be the value type of the vertex point map "
+                "(the moved points are built with the traits)");
   using Kernel_of_the_points =
     typename GetGeomTraits<PolygonMesh, parameters::Default_named_parameters, NamedParameters>::type;
   if constexpr(std::is_same<GeomTraits, Kernel_of_the_points>::value)
