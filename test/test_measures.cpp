@@ -7,6 +7,7 @@
 #include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <gtest/gtest.h>
@@ -280,4 +281,45 @@ TEST(Measures, FaceNormalMapGivesTheDirectionsToMeasureAlong)
   EXPECT_EQ(s.inverted_faces, 3u);
   EXPECT_EQ(s.histogram_count[0], 3u);
   EXPECT_NEAR(s.min_quality, -(std::max)({by_default[0], by_default[7], by_default[num_faces(m) - 1]}), 1e-12);
+}
+
+// A Surface_mesh with removed elements not yet collected: shape_change()
+// compares the elements its ranges walk, not num_vertices() and the like
+// (which count the removed ones too).
+TEST(Measures, ShapeChangeCountsTheLiveElementsOfAMeshWithGarbage)
+{
+  Mesh holed;
+  SMI::make_jittered_sphere(3, 1.0, 0.4, 7, holed);
+  CGAL::Euler::make_hole(CGAL::Euler::remove_center_vertex(halfedge(vertex_descriptor(100), holed), holed), holed);
+  ASSERT_TRUE(holed.has_garbage());
+  // The same live elements in the same order, without garbage.
+  const auto live_copy = [](const Mesh& from) {
+    Mesh to;
+    std::map<vertex_descriptor, vertex_descriptor> image;
+    for(vertex_descriptor v : vertices(from)) image[v] = to.add_vertex(from.point(v));
+    for(face_descriptor f : faces(from))
+    {
+      std::vector<vertex_descriptor> corners;
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, from), from)) corners.push_back(image[v]);
+      to.add_face(corners);
+    }
+    return to;
+  };
+  Mesh smoothed_with_garbage = holed;
+  SMI::trapezium_drawing(smoothed_with_garbage);
+  Mesh smoothed_live = live_copy(holed);
+  SMI::trapezium_drawing(smoothed_live);
+  const SMI::Shape_change with_garbage = SMI::shape_change(holed, smoothed_with_garbage);
+  const SMI::Shape_change mixed = SMI::shape_change(holed, smoothed_live); // was refused
+  const SMI::Shape_change live = SMI::shape_change(live_copy(holed), smoothed_live);
+  EXPECT_NE(with_garbage.volume_change_percent, 0.0);
+  EXPECT_EQ(mixed.volume_change_percent, with_garbage.volume_change_percent);
+  EXPECT_EQ(live.volume_change_percent, with_garbage.volume_change_percent);
+  EXPECT_EQ(mixed.dihedral_angle_degrees.max, live.dihedral_angle_degrees.max);
+  // Same num_vertices(), num_edges() and num_faces() as the whole sphere, one vertex fewer: refused
+  // (it was accepted, and read past the end of the result's arrays).
+  Mesh whole;
+  SMI::make_jittered_sphere(3, 1.0, 0.4, 7, whole);
+  ASSERT_EQ(num_vertices(whole), num_vertices(holed));
+  EXPECT_THROW(SMI::shape_change(whole, holed), std::invalid_argument);
 }

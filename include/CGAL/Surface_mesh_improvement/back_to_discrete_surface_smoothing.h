@@ -28,7 +28,9 @@ namespace Surface_mesh_improvement {
  * positions); the edge neighbours of `p0` are projected onto it and their mean
  * is taken there (the Laplacian position in that plane); that point is then
  * projected back onto the *input* surface, i.e. replaced by its closest point
- * on a copy of `pmesh` taken once, at the start of the call. The copy's faces
+ * on a copy of `pmesh` taken once, at the start of the call (the closest point
+ * of the whole copy: where two parts of the mesh come closer than a move, a
+ * vertex can land on the other part). The copy's faces
  * are triangulated (quadrilaterals with
  * `CGAL::Polygon_mesh_processing::triangulate_faces()`, whose choice of
  * diagonal then defines the surface of a non-planar quadrilateral) and stored

@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -201,7 +202,7 @@ constexpr double degrees_per_radian = 180.0 / M_PI;
  * \cgalNamedParamsEnd
  *
  * @throws std::invalid_argument when the two meshes do not have the same numbers of
- *         vertices, edges and faces.
+ *         vertices, edges and faces (removed elements not counted).
  */
 template <typename PolygonMesh1, typename PolygonMesh2, typename CGAL_NP_TEMPLATE_PARAMETERS_1,
           typename CGAL_NP_TEMPLATE_PARAMETERS_2>
@@ -211,8 +212,11 @@ Shape_change shape_change(const PolygonMesh1& original, const PolygonMesh2& resu
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  if(num_vertices(original) != num_vertices(result) || num_faces(original) != num_faces(result) ||
-     num_edges(original) != num_edges(result))
+  // The elements the ranges walk: num_vertices() and the like also count the
+  // removed elements of a Surface_mesh not yet collected.
+  const auto size = [](const auto& range) { return std::size_t(std::distance(range.begin(), range.end())); };
+  if(size(vertices(original)) != size(vertices(result)) || size(faces(original)) != size(faces(result)) ||
+     size(edges(original)) != size(edges(result)))
     throw std::invalid_argument("shape_change: the two meshes do not have the same connectivity");
   auto vpm_o = choose_parameter(get_parameter(np_original, internal_np::vertex_point),
                                 get_const_property_map(vertex_point, original));

@@ -220,6 +220,11 @@ Improvement_report run_smoother(const VertexRange& vertex_range, PolygonMesh& pm
   settings.centroid_fallback = choose_parameter(get_parameter(np, smi_np::centroid_fallback_t()), false);
   settings.step_extensions = counts.step_extensions;
 
+  // A map that is only readable (a function_property_map, say) takes put() into
+  // a temporary: the moves would be counted and lost.
+  static_assert(std::is_convertible<typename boost::property_traits<decltype(vpm)>::category,
+                                    boost::writable_property_map_tag>::value,
+                "Surface_mesh_improvement: the vertex point map must be writable (a ReadWritePropertyMap)");
   static_assert(std::is_convertible<typename GeomTraits::Point_3,
                                     typename boost::property_traits<decltype(vpm)>::value_type>::value,
                 "Surface_mesh_improvement: the Point_3 of geom_traits must be the value type of the vertex point map "
