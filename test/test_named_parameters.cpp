@@ -9,10 +9,14 @@
 #include <CGAL/Surface_mesh_improvement/parameters.h>
 #include <CGAL/Surface_mesh_improvement/trapezium_drawing.h>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/property_map.h>
+
 #include <gtest/gtest.h>
 
 #include <numeric>
 #include <random>
+#include <type_traits>
 
 namespace SMI = CGAL::Surface_mesh_improvement;
 namespace params = CGAL::parameters;
@@ -101,6 +105,37 @@ TEST(NamedParameters, GeomTraitsBuildsThePointsWrittenBack)
   SMI::laplacian_smoothing(laplacian, params::number_of_iterations(2).geom_traits(traits));
   EXPECT_GE(calls, number_of_differing_points(start, laplacian));
   EXPECT_GT(calls, 0u);
+}
+
+// A point map whose put() takes the map as non-const, as CGAL's converter
+// map does: the caller's traits still build the points, through that map.
+TEST(NamedParameters, GeomTraitsThroughAConverterPointMap)
+{
+  using Exact_mesh = CGAL::Surface_mesh<CGAL::Epeck::Point_3>;
+  const Mesh start = jittered_sphere();
+  Exact_mesh exact;
+  for(vertex_descriptor v : vertices(start))
+    exact.add_vertex(CGAL::Epeck::Point_3(start.point(v).x(), start.point(v).y(), start.point(v).z()));
+  for(face_descriptor f : faces(start))
+  {
+    std::vector<Exact_mesh::Vertex_index> corners;
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, start), start))
+      corners.push_back(Exact_mesh::Vertex_index(v.idx()));
+    ASSERT_NE(exact.add_face(corners), Exact_mesh::null_face());
+  }
+  Exact_mesh counted = exact;
+  using Converter = CGAL::Cartesian_converter_property_map<Epick::Point_3, std::decay_t<decltype(exact.points())>>;
+  const SMI::Improvement_report plain =
+    SMI::trapezium_drawing(exact, params::number_of_iterations(2).vertex_point_map(Converter(exact.points())));
+  std::size_t calls = 0;
+  Counting_kernel traits;
+  traits.calls = &calls;
+  const SMI::Improvement_report with_traits = SMI::trapezium_drawing(
+    counted, params::number_of_iterations(2).vertex_point_map(Converter(counted.points())).geom_traits(traits));
+  ASSERT_GT(plain.number_of_moves(), 0u);
+  EXPECT_EQ(with_traits.number_of_moves(), plain.number_of_moves());
+  EXPECT_GT(calls, 0u);
+  for(auto v : vertices(exact)) EXPECT_EQ(exact.point(v), counted.point(v));
 }
 
 // The vertex and face indices only number the call's arrays: shuffled index

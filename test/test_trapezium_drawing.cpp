@@ -292,7 +292,8 @@ TEST(TrapeziumDrawing, NonFinitePointsAreRefusedBeforeAnythingMoves)
     refused("td, jet", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::projection(SMI::Projection::JET)); });
     refused("td, bound", [](Mesh& m) { SMI::trapezium_drawing(m, SMI::parameters::maximum_relative_deviation(0.01)); });
     refused("laplacian", [](Mesh& m) { SMI::laplacian_smoothing(m); });
-    // BDS builds a copy and a tree of the input first: the refusal comes before them.
+    // BDS builds a copy and a tree of the input first: the refusal comes before
+    // them (a NaN there tripped a CGAL assertion first, in builds with assertions on).
     refused("bds", [](Mesh& m) { SMI::back_to_discrete_surface_smoothing(m); });
   }
   // An isolated vertex is no part of the surface: its coordinates are not read.

@@ -163,11 +163,12 @@ double parse_real_if(const std::string& text, const std::string& option, const V
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if(*end != '\0' || std::isnan(v) || (!std::isfinite(v) && errno != ERANGE)) throw bad(); // "nan", "inf"
-  // A number too large or too small for a double ("1e400", "1e-400") is a
-  // number still: say so rather than that it is none.
-  if(errno == ERANGE || !std::isfinite(v))
+  // Too small for a double ("1e-400"): strtod gives 0 or the nearest
+  // subnormal, which is the number meant, to rounding. Too large ("1e400"): a
+  // number still, so say so rather than that it is none.
+  if(errno == ERANGE && !std::isfinite(v))
     throw usage_error(command, "option '" + option + "' needs " + expected + ", got '" + text +
-                                 "', which is beyond the range of a double (magnitudes 2.2e-308 to 1.8e308, or 0)");
+                                 "', which is beyond the largest double (about 1.797e308)");
   if(!valid(v)) throw bad();
   return v;
 }

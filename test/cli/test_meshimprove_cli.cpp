@@ -1559,8 +1559,8 @@ TEST_F(Cli, ErrorMessagesSayWhatIsWrong)
         {"--widest-partners 3", {"'--widest-partners'", "[1, 2]", "'3'"}},
         {"--step-halvings 65", {"'--step-halvings'", "[0, 64]", "'65'"}},
         {"--max-deviation -1", {"'--max-deviation'", ">= 0", "'-1'"}},
-        {"--max-deviation 1e-400", {"'--max-deviation'", "'1e-400'", "beyond the range of a double"}},
-        {"--max-deviation 1e400", {"'--max-deviation'", "'1e400'", "beyond the range of a double"}},
+        {"--max-deviation 1e400", {"'--max-deviation'", "'1e400'", "beyond the largest double"}},
+        {"--min-gain -1e400", {"'--min-gain'", "'-1e400'", "beyond the largest double"}},
         {"--max-normal-change 181", {"'--max-normal-change'", "[0, 180]", "'181'"}},
         {"--min-gain 3", {"'--min-gain'", "[0, 2]", "'3'"}},
         {"--sharp-angle 0", {"'--sharp-angle'", "(0, 180]", "'0'"}},
@@ -1569,6 +1569,9 @@ TEST_F(Cli, ErrorMessagesSayWhatIsWrong)
     const std::string err = meshimprove("smooth " + args + io).err;
     for(const std::string& word : words) EXPECT_NE(err.find(word), std::string::npos) << args << ": " << err;
   }
+  // A number below the smallest double is that number to rounding (0 or a subnormal): taken.
+  for(const char* tiny : {"1e-400", "1e-320", "-1e-400"})
+    EXPECT_EQ(meshimprove(std::string("smooth --quiet --max-deviation ") + tiny + io).exit_code, 0) << tiny;
   // OUT under a path that is a file, not a directory; OUT under no directory at all.
   EXPECT_NE(meshimprove("smooth " + q(file("good.off")) + " " + q(file("good.off") / "out.off")).err.find(
               "'" + file("good.off").string() + "' is not a directory"),

@@ -56,8 +56,8 @@ namespace Surface_mesh_improvement {
  * (\ref SMI_Free); the connectivity is never changed; computations are carried
  * out in double precision.
  *
- * Defined for triangle meshes: every face around a free vertex must be a
- * triangle. Zhou and Shimada also describe quadrilateral and mixed meshes,
+ * Defined for triangle meshes: every face around a free vertex on no feature
+ * edge must be a triangle. Zhou and Shimada also describe quadrilateral and mixed meshes,
  * where the nodes of a quadrilateral star are not all edge neighbours of `p0`
  * and play different parts; that variant is not implemented, and such faces
  * are refused rather than given a made-up meaning.
@@ -65,7 +65,7 @@ namespace Surface_mesh_improvement {
  * @tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` or
  *         `CGAL::Parallel_if_available_tag`, as for `trapezium_drawing()`
  * @tparam VertexRange a model of `Range` whose value type is `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
- * @tparam PolygonMesh a model of `MutableFaceGraph` and `VertexListGraph`, whose faces around the free vertices are triangles
+ * @tparam PolygonMesh a model of `MutableFaceGraph` and `VertexListGraph`, whose faces around the free vertices on no feature edge are triangles
  * @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
  *
  * @param vertices the vertices allowed to move; their order decides where the tiles start (\ref SMI_Order),
@@ -130,8 +130,9 @@ namespace Surface_mesh_improvement {
  *          vertices moved and those left in place because every position tried was
  *          refused (by the quality check or a bound).
  *
- * @throws std::invalid_argument naming the first face around a free vertex that is
- *         not a triangle; the mesh is then left untouched.
+ * @throws std::invalid_argument naming the first face that is not a triangle around a
+ *         free vertex on no feature edge (the vertices the rule moves; one on a feature
+ *         edge slides along its curve or stays); the mesh is then left untouched.
  *         The same, naming the parameter, when `number_of_iterations`, `step_halvings` or
  *         `step_extensions` is negative or not a whole number, or one of the last two is above 64.
  *         The same when a vertex on a face has a coordinate that is not finite (NaN or infinite).

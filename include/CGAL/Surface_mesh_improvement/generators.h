@@ -102,7 +102,7 @@ enum class Grid_cells
  * is first moved in the plane by a uniform random offset of up to `jitter`
  * times the grid step in x and in y (the border stays straight), then lifted,
  * so every vertex lies exactly on the surface. Faces are counter-clockwise seen
- * from `+z`; vertices are numbered row by row from `(-1, -1)`.
+ * from `+z`; vertices are added row by row from `(-1, -1)`.
  *
  * With `height` returning `4x^3 + 6y^3` this is the cubic surface of the
  * paper's Tables 7 and 8. With `jitter < 0.25` no face is inverted; larger
@@ -111,7 +111,7 @@ enum class Grid_cells
  * @tparam PolygonMesh a model of `MutableFaceGraph` with an internal point property map
  *
  * @throws std::invalid_argument when `n` is 0
- * @throws std::logic_error when `pmesh` refuses a face (it can when `pmesh` was not empty)
+ * @throws std::logic_error when `pmesh` refuses a face (not expected: the faces use only the vertices just added)
  */
 template <typename PolygonMesh>
 void make_height_field_grid(std::size_t n, const std::function<double(double, double)>& height, double jitter,
@@ -152,8 +152,9 @@ inline double cubic_surface_height(double x, double y) { return 4.0 * x * x * x 
  * (each triangle into four, new points pushed onto the sphere), then every
  * vertex moved tangentially and put back on the sphere. The move is the
  * tangential part of a random vector uniform in `[-1, 1]^3`, times `jitter`
- * times `1.1 / 2^levels` (about the mean edge length at radius 1), so its
- * length is at most `sqrt(3)` times `jitter` times that. All vertices lie on
+ * times `1.1 / 2^levels` (about the mean edge length of the unit sphere's
+ * mesh; the move is made on the unit sphere, before the scaling by `radius`),
+ * so its length is at most `sqrt(3)` times `jitter` times that. All vertices lie on
  * the sphere to rounding; faces are oriented outwards as in the unjittered mesh (a large
  * jitter can fold some of them). The mesh is closed. `levels = 3` gives 642 vertices.
  */

@@ -162,7 +162,8 @@ Improvement_report trapezium_drawing_with_projection(const VertexRange& vertex_r
  *                    converts to and from `double` (`CGAL::to_double()`, `FT(double)`)}
  *     \cgalParamDefault{a \cgal Kernel deduced from the `Point_3` type, using `CGAL::Kernel_traits`}
  *     \cgalParamExtra{The smoother computes in `double`; the new point of every vertex it moves is built with
- *                     the traits' `Construct_point_3` from three `FT(double)`.}
+ *                     the traits' `Construct_point_3` from three `FT(double)`, except where the points are worked
+ *                     on in place (see `callback`), whose doubles are set directly: the same points.}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_is_constrained_map}
  *     \cgalParamDescription{a property map telling which vertices must not move}

@@ -64,7 +64,7 @@ namespace Surface_mesh_improvement {
  * @tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` or
  *         `CGAL::Parallel_if_available_tag`, as for `trapezium_drawing()`
  * @tparam VertexRange a model of `Range` whose value type is `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
- * @tparam PolygonMesh a model of `MutableFaceGraph` and `VertexListGraph`, whose faces around the free vertices are triangles
+ * @tparam PolygonMesh a model of `MutableFaceGraph` and `VertexListGraph`, whose faces around the free vertices on no feature edge are triangles
  * @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
  *
  * @param vertices the vertices allowed to move; their order decides where the tiles start (\ref SMI_Order),
@@ -129,8 +129,9 @@ namespace Surface_mesh_improvement {
  *          vertices moved and those left in place because every position tried was
  *          refused (by the quality check or a bound).
  *
- * @throws std::invalid_argument naming the first face around a free vertex that is
- *         not a triangle; the mesh is then left untouched.
+ * @throws std::invalid_argument naming the first face that is not a triangle around a
+ *         free vertex on no feature edge (the vertices the rule moves; one on a feature
+ *         edge slides along its curve or stays); the mesh is then left untouched.
  *         The same, naming the parameter, when `number_of_iterations`, `step_halvings` or
  *         `step_extensions` is negative or not a whole number, or one of the last two is above 64.
  *         The same when a vertex on a face has a coordinate that is not finite (NaN or infinite).

@@ -144,15 +144,14 @@ Checked_counts checked_counts(const NamedParameters& np)
   return c;
 }
 
-// Reads the named parameters every smoother shares and runs `rule` in the
-// engine. `safety_by_default` is the default of `use_safety_constraints`:
-// true for the quality-checked smoothers, false for the plain baselines.
-// A point map that reads and writes through `base`. Given to the engine in
-// place of a Surface_mesh's own point map when the caller chose a `geom_traits`
-// other than the kernel of the points: the engine then works on a copy of the
-// points and writes the moved ones back with `put()`, each built by the
-// caller's `Construct_point_3`, rather than setting the mesh's doubles in
-// place (see Working_points).
+// A point map that reads and writes through `base`. The engine gets it in
+// place of the caller's point map when the caller chose a `geom_traits` other
+// than the kernel of the points: being no Surface_mesh property map, it keeps
+// the engine from working on a Surface_mesh's doubles in place (see
+// Working_points), so that the moved points are written back with `put()`,
+// each built by the caller's `Construct_point_3`. (`base` is mutable: some
+// maps, CGAL's Cartesian_converter_property_map among them, take put() on a
+// non-const map.)
 template <class Base>
 struct Point_map_through_traits
 {
@@ -160,12 +159,15 @@ struct Point_map_through_traits
   using value_type = typename boost::property_traits<Base>::value_type;
   using reference = value_type;
   using category = boost::read_write_property_map_tag;
-  Base base;
+  mutable Base base;
 
   friend value_type get(const Point_map_through_traits& m, const key_type& k) { return get(m.base, k); }
   friend void put(const Point_map_through_traits& m, const key_type& k, const value_type& p) { put(m.base, k, p); }
 };
 
+// Reads the named parameters every smoother shares and runs `rule` in the
+// engine. `safety_by_default` is the default of `use_safety_constraints`:
+// true for the quality-checked smoothers, false for the plain baselines.
 // `ConcurrencyTag` follows CGAL: `Parallel_tag` (or `Parallel_if_available_tag`
 // when TBB is linked) runs the tiles of each round on all TBB threads, with the same
 // result as `Sequential_tag`.
