@@ -293,18 +293,7 @@ TEST(Measures, ShapeChangeCountsTheLiveElementsOfAMeshWithGarbage)
   CGAL::Euler::make_hole(CGAL::Euler::remove_center_vertex(halfedge(vertex_descriptor(100), holed), holed), holed);
   ASSERT_TRUE(holed.has_garbage());
   // The same live elements in the same order, without garbage.
-  const auto live_copy = [](const Mesh& from) {
-    Mesh to;
-    std::map<vertex_descriptor, vertex_descriptor> image;
-    for(vertex_descriptor v : vertices(from)) image[v] = to.add_vertex(from.point(v));
-    for(face_descriptor f : faces(from))
-    {
-      std::vector<vertex_descriptor> corners;
-      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, from), from)) corners.push_back(image[v]);
-      to.add_face(corners);
-    }
-    return to;
-  };
+  const auto live_copy = [](const Mesh& from) { return copy_in_order<Point>(from); };
   Mesh smoothed_with_garbage = holed;
   SMI::trapezium_drawing(smoothed_with_garbage);
   Mesh smoothed_live = live_copy(holed);

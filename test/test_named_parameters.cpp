@@ -113,16 +113,7 @@ TEST(NamedParameters, GeomTraitsThroughAConverterPointMap)
 {
   using Exact_mesh = CGAL::Surface_mesh<CGAL::Epeck::Point_3>;
   const Mesh start = jittered_sphere();
-  Exact_mesh exact;
-  for(vertex_descriptor v : vertices(start))
-    exact.add_vertex(CGAL::Epeck::Point_3(start.point(v).x(), start.point(v).y(), start.point(v).z()));
-  for(face_descriptor f : faces(start))
-  {
-    std::vector<Exact_mesh::Vertex_index> corners;
-    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, start), start))
-      corners.push_back(Exact_mesh::Vertex_index(v.idx()));
-    ASSERT_NE(exact.add_face(corners), Exact_mesh::null_face());
-  }
+  Exact_mesh exact = copy_in_order<CGAL::Epeck::Point_3>(start);
   Exact_mesh counted = exact;
   using Converter = CGAL::Cartesian_converter_property_map<Epick::Point_3, std::decay_t<decltype(exact.points())>>;
   const SMI::Improvement_report plain =

@@ -130,6 +130,28 @@ inline std::array<vertex_descriptor, 4> add_tetrahedron(Mesh& m, const Point& pa
   return {a, b, c, d};
 }
 
+// A copy of `from` into a fresh Surface_mesh of `TargetPoint`s, its live
+// vertices and faces added in the order of vertices() and faces(): the same
+// numbering without the garbage of removed elements (copy_face_graph() and
+// collect_garbage() may both reorder). Throws if a face cannot be added.
+template <class TargetPoint, class Point_>
+CGAL::Surface_mesh<TargetPoint> copy_in_order(const CGAL::Surface_mesh<Point_>& from)
+{
+  using Target = CGAL::Surface_mesh<TargetPoint>;
+  Target to;
+  std::map<typename CGAL::Surface_mesh<Point_>::Vertex_index, typename Target::Vertex_index> image;
+  for(auto v : vertices(from))
+    image[v] = to.add_vertex(TargetPoint(CGAL::to_double(from.point(v).x()), CGAL::to_double(from.point(v).y()),
+                                         CGAL::to_double(from.point(v).z())));
+  for(auto f : faces(from))
+  {
+    std::vector<typename Target::Vertex_index> corners;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, from), from)) corners.push_back(image[v]);
+    if(to.add_face(corners) == Target::null_face()) throw std::logic_error("copy_in_order: a face was refused");
+  }
+  return to;
+}
+
 // Runs `call` on a copy of `start`, left in `after`, which must throw
 // std::invalid_argument (a test failure otherwise); returns its message.
 template <class Call>
